@@ -1,0 +1,43 @@
+# cfik: real-time collision-free inverse kinematics for several redundant arms.
+# Dependency order is the directory order: model_gen -> firmware -> hal -> tools; tests and
+# bench sit on top.
+cmake_minimum_required(VERSION 3.25)
+project(cfik VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/tools/cmake")
+
+option(CFIK_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(CFIK_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(CFIK_BUILD_TOOLS "Build the command-line tools (cfik_run, cfik_sweep, drive sim)" ON)
+option(CFIK_BUILD_HAL "Build the HAL backends" ON)
+option(CFIK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CFIK_WITH_KDL "Use orocos KDL as a test oracle and benchmark peer (never in firmware)" ON)
+
+include(CfikWarnings)
+include(CfikSanitizers)
+include(CfikTesting)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+add_subdirectory(model_gen)
+add_subdirectory(firmware)
+if(CFIK_BUILD_HAL)
+  add_subdirectory(hal)
+endif()
+if(CFIK_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
+if(CFIK_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(CFIK_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,15 @@
+# The real-time core: header-only templates over the generated models (Eigen + generated code
+# only). `cfik_firmware` is what users link; `cfik_firmware_check` compiles every header with the
+# strict warnings as errors for a few concrete arms.
+add_library(cfik_firmware INTERFACE)
+target_include_directories(cfik_firmware INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/include")
+target_link_libraries(cfik_firmware INTERFACE cfik_models Eigen3::Eigen)
+target_compile_definitions(cfik_firmware INTERFACE EIGEN_MPL2_ONLY)
+
+file(GLOB _cfik_fw_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
+if(_cfik_fw_sources)
+  add_library(cfik_firmware_check STATIC ${_cfik_fw_sources})
+  target_link_libraries(cfik_firmware_check PUBLIC cfik_firmware)
+  target_compile_options(cfik_firmware_check PRIVATE -fno-exceptions -fno-rtti)
+  cfik_strict_warnings(cfik_firmware_check)
+endif()

@@ -1,0 +1,315 @@
+"""Validates a model file into plain Python data. Every error names file, line and field."""
+
+import hashlib
+import math
+import re
+from dataclasses import dataclass, field
+from typing import Dict, List, Optional
+
+from . import yaml_nodes
+from .errors import ModelError
+
+CONVENTIONS = ("standard", "modified", "chain")
+KINDS = ("arm", "body")
+_IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+_PI_EXPR = re.compile(r"^\s*([+-]?)\s*(?:(\d+(?:\.\d+)?)\s*\*\s*)?pi\s*(?:/\s*(\d+(?:\.\d+)?))?\s*$")
+
+
+@dataclass
+class Pose:
+    xyz: List[float]
+    rpy: List[float]
+
+
+@dataclass
+class Joint:
+    name: str
+    q_min: float
+    q_max: float
+    v_max: float
+    offset: float
+    a: float = 0.0
+    alpha: float = 0.0
+    d: float = 0.0
+    origin: Optional[Pose] = None
+    axis: Optional[List[float]] = None
+    source: str = ""
+
+
+@dataclass
+class Sphere:
+    name: str
+    link: int
+    centre: List[float]
+    radius: float
+
+
+@dataclass
+class SphereSet:
+    name: str
+    spheres: List[Sphere]
+    source: str = ""
+
+
+@dataclass
+class Point:
+    name: str
+    link: int
+    at: List[float]
+    source: str = ""
+
+
+@dataclass
+class Model:
+    path: str
+    sha256: str
+    name: str
+    kind: str
+    description: str = ""
+    convention: str = ""
+    base: Pose = field(default_factory=lambda: Pose([0.0] * 3, [0.0] * 3))
+    joints: List[Joint] = field(default_factory=list)
+    tools: Dict[str, Pose] = field(default_factory=dict)
+    tool: str = ""
+    points: List[Point] = field(default_factory=list)
+    sphere_sets: List[SphereSet] = field(default_factory=list)
+    frame: str = ""
+    placement: str = ""
+    sources: Dict[str, str] = field(default_factory=dict)
+
+    @property
+    def dof(self):
+        return len(self.joints)
+
+
+class _Reader:
+    """Typed access to Nodes; raises ModelError with the node's line and field."""
+
+    def __init__(self, path):
+        self.path = path
+
+    def fail(self, node, message, field_name=None):
+        raise ModelError(self.path, node.line if node else None, field_name or node.field, message)
+
+    def mapping(self, node):
+        if not isinstance(node.value, dict):
+            self.fail(node, "expected a mapping")
+        return node.value
+
+    def sequence(self, node, length=None):
+        if not isinstance(node.value, list):
+            self.fail(node, "expected a list")
+        if length is not None and len(node.value) != length:
+            self.fail(node, f"expected {length} entries, got {len(node.value)}")
+        return node.value
+
+    def get(self, parent, key, required=True):
+        m = self.mapping(parent)
+        if key not in m:
+            if required:
+                where = f"{parent.field}.{key}" if parent.field else key
+                self.fail(parent, "missing required field", where)
+            return None
+        return m[key]
+
+    def text(self, node):
+        if not isinstance(node.value, str):
+            self.fail(node, "expected text")
+        return node.value
+
+    def ident(self, node):
+        s = self.text(node)
+        if not _IDENT.match(s):
+            self.fail(node, f"'{s}' is not a C++ identifier")
+        return s
+
+    def number(self, node, angle=False):
+        v = node.value
+        if isinstance(v, bool) or v is None:
+            self.fail(node, f"expected a number, got '{v}'")
+        if isinstance(v, (int, float)):
+            if not math.isfinite(v):
+                self.fail(node, "expected a finite number")
+            return float(v)
+        if angle and isinstance(v, str):
+            m = _PI_EXPR.match(v)
+            if m:
+                sign = -1.0 if m.group(1) == "-" else 1.0
+                num = float(m.group(2)) if m.group(2) else 1.0
+                den = float(m.group(3)) if m.group(3) else 1.0
+                if den == 0:
+                    self.fail(node, "division by zero")
+                return sign * num * math.pi / den
+        kind = "an angle (number or k*pi/m)" if angle else "a number"
+        self.fail(node, f"expected {kind}, got '{v}'")
+
+    def vector(self, node, length, angle=False):
+        return [self.number(n, angle) for n in self.sequence(node, length)]
+
+    def integer(self, node):
+        v = node.value
+        if isinstance(v, bool) or not isinstance(v, int):
+            self.fail(node, f"expected an integer, got '{v}'")
+        return v
+
+    def source(self, node):
+        s = self.get(node, "source", required=False)
+        return self.text(s) if s is not None else ""
+
+    def pose(self, node):
+        self.mapping(node)
+        xyz = self.get(node, "xyz", required=False)
+        rpy = self.get(node, "rpy", required=False)
+        return Pose(self.vector(xyz, 3) if xyz else [0.0] * 3, self.vector(rpy, 3, True) if rpy else [0.0] * 3)
+
+
+def _joint(r, node, convention):
+    r.mapping(node)
+    name = r.ident(r.get(node, "name"))
+    q_min = r.number(r.get(node, "min"), angle=True)
+    q_max = r.number(r.get(node, "max"), angle=True)
+    if q_min > q_max:
+        r.fail(r.get(node, "min"), f"min ({q_min}) > max ({q_max})")
+    vmax_node = r.get(node, "vmax")
+    v_max = r.number(vmax_node)
+    if v_max <= 0:
+        r.fail(vmax_node, "velocity limit must be > 0")
+    off = r.get(node, "offset", required=False)
+    j = Joint(name, q_min, q_max, v_max, r.number(off, True) if off else 0.0, source=r.source(node))
+    if convention in ("standard", "modified"):
+        j.a = r.number(r.get(node, "a"))
+        j.alpha = r.number(r.get(node, "alpha"), angle=True)
+        j.d = r.number(r.get(node, "d"))
+    else:
+        j.origin = r.pose(r.get(node, "origin"))
+        axis_node = r.get(node, "axis")
+        axis = r.vector(axis_node, 3)
+        norm = math.sqrt(sum(x * x for x in axis))
+        if norm < 1e-9:
+            r.fail(axis_node, "joint axis is zero")
+        if abs(norm - 1.0) > 1e-6:
+            r.fail(axis_node, f"joint axis must be a unit vector (norm {norm})")
+        j.axis = axis
+    return j
+
+
+def _sphere(r, node, index, set_name, kind, n_links):
+    r.mapping(node)
+    name_node = r.get(node, "name", required=False)
+    name = r.ident(name_node) if name_node else f"{set_name}_{index}"
+    if kind == "arm":
+        link_node = r.get(node, "link")
+        link = r.integer(link_node)
+        if not 0 <= link <= n_links:
+            r.fail(link_node, f"link {link} does not exist (the arm has links 0..{n_links})")
+    else:
+        if r.get(node, "link", required=False) is not None:
+            r.fail(r.get(node, "link"), "a body has no links; omit 'link'")
+        link = 0
+    centre = r.vector(r.get(node, "centre"), 3)
+    radius_node = r.get(node, "radius")
+    radius = r.number(radius_node)
+    if radius <= 0:
+        r.fail(radius_node, f"radius must be > 0, got {radius}")
+    return Sphere(name, link, centre, radius)
+
+
+def _sphere_sets(r, node, kind, n_links):
+    sets_map = r.mapping(node)
+    if not sets_map:
+        r.fail(node, "at least one sphere set is required")
+    resolved = {}
+    ordered = []
+    for set_name, set_node in sets_map.items():
+        if not _IDENT.match(str(set_name)):
+            r.fail(set_node, f"'{set_name}' is not a C++ identifier")
+        r.mapping(set_node)
+        spheres = []
+        inc = r.get(set_node, "include", required=False)
+        if inc is not None:
+            for inc_node in r.sequence(inc):
+                other = r.text(inc_node)
+                if other not in resolved:
+                    r.fail(inc_node, f"unknown sphere set '{other}' (include only sets defined above)")
+                spheres.extend(resolved[other].spheres)
+        own = r.get(set_node, "spheres", required=inc is None)
+        if own is not None:
+            for i, s_node in enumerate(r.sequence(own)):
+                spheres.append(_sphere(r, s_node, i + 1, set_name, kind, n_links))
+        if not spheres:
+            r.fail(set_node, "sphere set is empty")
+        names = [s.name for s in spheres]
+        dup = {n for n in names if names.count(n) > 1}
+        if dup:
+            r.fail(set_node, f"duplicate sphere names {sorted(dup)}")
+        resolved[set_name] = SphereSet(set_name, spheres, r.source(set_node))
+        ordered.append(resolved[set_name])
+    return ordered
+
+
+def load(path):
+    """Loads and validates the model file at `path`. Raises ModelError."""
+    with open(path, "rb") as f:
+        digest = hashlib.sha256(f.read()).hexdigest()
+    root = yaml_nodes.load(path)
+    r = _Reader(path)
+    r.mapping(root)
+    name = r.ident(r.get(root, "name"))
+    kind_node = r.get(root, "kind")
+    kind = r.text(kind_node)
+    if kind not in KINDS:
+        r.fail(kind_node, f"unknown kind '{kind}' (expected one of {', '.join(KINDS)})")
+    m = Model(path=path, sha256=digest, name=name, kind=kind)
+    desc = r.get(root, "description", required=False)
+    m.description = r.text(desc).strip() if desc else ""
+    src = r.get(root, "sources", required=False)
+    if src is not None:
+        m.sources = {str(k): r.text(v) for k, v in r.mapping(src).items()}
+    n_links = 0
+    if kind == "arm":
+        conv_node = r.get(root, "convention")
+        m.convention = r.text(conv_node)
+        if m.convention not in CONVENTIONS:
+            r.fail(conv_node, f"unknown convention '{m.convention}' (expected one of {', '.join(CONVENTIONS)})")
+        base = r.get(root, "base", required=False)
+        if base is not None:
+            m.base = r.pose(base)
+        joints_node = r.get(root, "joints")
+        m.joints = [_joint(r, j, m.convention) for j in r.sequence(joints_node)]
+        if not m.joints:
+            r.fail(joints_node, "an arm needs at least one joint")
+        names = [j.name for j in m.joints]
+        if len(set(names)) != len(names):
+            r.fail(joints_node, "joint names must be unique")
+        n_links = m.dof
+        tools = r.get(root, "tools", required=False)
+        if tools is not None:
+            for tname, tnode in r.mapping(tools).items():
+                if not _IDENT.match(str(tname)):
+                    r.fail(tnode, f"'{tname}' is not a C++ identifier")
+                m.tools[str(tname)] = r.pose(tnode)
+        tool = r.get(root, "tool", required=False)
+        if tool is not None:
+            m.tool = r.text(tool)
+            if m.tool not in m.tools:
+                r.fail(tool, f"tool '{m.tool}' is not defined under 'tools'")
+    else:
+        for key in ("joints", "convention"):
+            if r.get(root, key, required=False) is not None:
+                r.fail(r.get(root, key), "a body has no joints")
+        fr = r.get(root, "frame", required=False)
+        m.frame = r.text(fr) if fr else "body"
+        pl = r.get(root, "placement", required=False)
+        m.placement = r.text(pl).strip() if pl else ""
+    pts = r.get(root, "points", required=False)
+    if pts is not None:
+        for pname, pnode in r.mapping(pts).items():
+            if not _IDENT.match(str(pname)):
+                r.fail(pnode, f"'{pname}' is not a C++ identifier")
+            link_node = r.get(pnode, "link") if kind == "arm" else None
+            link = r.integer(link_node) if link_node else 0
+            if kind == "arm" and not 0 <= link <= n_links:
+                r.fail(link_node, f"link {link} does not exist (the arm has links 0..{n_links})")
+            m.points.append(Point(str(pname), link, r.vector(r.get(pnode, "at"), 3), r.source(pnode)))
+    m.sphere_sets = _sphere_sets(r, r.get(root, "sphere_sets"), kind, n_links)
+    return m

@@ -1,0 +1,17 @@
+# cfik_add_gtest(NAME SOURCES <files> [LIBS <targets>] [LABELS <labels>] [TIMEOUT s] [ARGS ...])
+# One ctest test per binary: it works unchanged under CMAKE_CROSSCOMPILING_EMULATOR (qemu-user),
+# where discovering test cases at build time would run every binary twice under emulation.
+function(cfik_add_gtest name)
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS;ARGS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  cfik_default_warnings(${name})
+  add_test(NAME ${name} COMMAND ${name} ${T_ARGS})
+  if(NOT T_LABELS)
+    set(T_LABELS unit)
+  endif()
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
+endfunction()
