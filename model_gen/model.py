@@ -168,8 +168,8 @@ def _joint(r, node, convention):
     name = r.ident(r.get(node, "name"))
     q_min = r.number(r.get(node, "min"), angle=True)
     q_max = r.number(r.get(node, "max"), angle=True)
-    if q_min > q_max:
-        r.fail(r.get(node, "min"), f"min ({q_min}) > max ({q_max})")
+    if q_min >= q_max:
+        r.fail(r.get(node, "min"), f"min ({q_min}) must be < max ({q_max})")
     vmax_node = r.get(node, "vmax")
     v_max = r.number(vmax_node)
     if v_max <= 0:
@@ -236,6 +236,13 @@ def _sphere_sets(r, node, kind, n_links):
         if own is not None:
             for i, s_node in enumerate(r.sequence(own)):
                 spheres.append(_sphere(r, s_node, i + 1, set_name, kind, n_links))
+        exc = r.get(set_node, "exclude", required=False)
+        if exc is not None:
+            for exc_node in r.sequence(exc):
+                name = r.text(exc_node)
+                if name not in [s.name for s in spheres]:
+                    r.fail(exc_node, f"exclude: no sphere named '{name}' in the included sets")
+                spheres = [s for s in spheres if s.name != name]
         if not spheres:
             r.fail(set_node, "sphere set is empty")
         names = [s.name for s in spheres]
@@ -249,9 +256,9 @@ def _sphere_sets(r, node, kind, n_links):
 
 def load(path):
     """Loads and validates the model file at `path`. Raises ModelError."""
+    root = yaml_nodes.load(path)  # first: it reports an unreadable file as a ModelError
     with open(path, "rb") as f:
         digest = hashlib.sha256(f.read()).hexdigest()
-    root = yaml_nodes.load(path)
     r = _Reader(path)
     r.mapping(root)
     name = r.ident(r.get(root, "name"))

@@ -108,6 +108,10 @@ sphere_sets:
   compact_gripper:
     source: "robots.md §3.2(a)+(b)"
     include: [compact, gripper]
+  arm_gripper:
+    source: "compact_gripper without S1: the shoulder sphere touches Baxter's own torso spheres by construction (the arm is mounted there), so this is the set an arm avoids the robot's body with"
+    include: [compact_gripper]
+    exclude: [S1]
   dense:
     # 29 spheres, r <= 0.10, links 1-7 plus hand. Worst excess -4.8 mm over 400 configurations.
     source: "robots.md §3.2(c) [computed] (cover of the U visual STL meshes + hand collision cylinder)"

@@ -31,4 +31,5 @@ cfik_install_packages() {
 
 # The build and test toolchain every command needs.
 CFIK_BUILD_PACKAGES=(cmake ninja-build g++ make pkg-config python3 python3-yaml python3-jinja2
-  libeigen3-dev googletest libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev)
+  libeigen3-dev googletest libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev libyaml-cpp-dev
+  clang libclang-rt-14-dev python3-can can-utils)

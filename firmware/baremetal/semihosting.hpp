@@ -1,0 +1,14 @@
+// Arm semihosting (the debugger or QEMU `-semihosting` does the I/O): the two calls the step
+// program needs, and nothing of newlib's librdimon, whose stdio would bring malloc.
+#pragma once
+
+namespace cfik::baremetal {
+
+/// Writes a NUL-terminated string to the host's console (SYS_WRITE0). Blocks the core while the
+/// host handles it. Real-time safe: no.
+void semihost_write0(const char* text) noexcept;
+
+/// Ends the program (SYS_EXIT): QEMU exits with status 0 when `success`, 1 otherwise.
+[[noreturn]] void semihost_exit(bool success) noexcept;
+
+}  // namespace cfik::baremetal

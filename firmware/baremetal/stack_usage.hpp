@@ -1,0 +1,15 @@
+// Stack high-water mark of the bare-metal program: startup paints the unused stack with a
+// pattern, stack_bytes_used() finds the deepest word that no longer holds it.
+#pragma once
+
+#include <cstddef>
+
+namespace cfik::baremetal {
+
+/// Fills the stack below the caller's frame with the pattern. Call once, first thing at startup.
+void paint_stack() noexcept;
+
+/// Bytes of stack touched since paint_stack() (an upper bound of the deepest use).
+std::size_t stack_bytes_used() noexcept;
+
+}  // namespace cfik::baremetal

@@ -1,0 +1,192 @@
+// cfik::ControlLoop: one arm's fixed-rate cycle on the HAL: read joint states, run the CFIK
+// tracking step toward the current end-effector target, write joint commands. It owns the
+// solver and every buffer; a cycle allocates nothing, throws nothing and calls no OS function.
+//
+// Safety rules of a cycle (docs/control-loop.md):
+// - The bus reports retry or error, or a joint is unhealthy: no new target. The last command
+//   is sent again (the hold position); the cycle counts a hold and names the joint.
+// - The solver reports hold or invalid_input: the arm is commanded to stay where it is.
+// - Measured positions slightly outside the limits (encoder quantisation, lag) are clamped into
+//   the limits before the solver sees them; a non-finite measurement is a bus fault.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include "cfik/scene.hpp"
+#include "cfik/solver/solver.hpp"
+#include "cfik/status.hpp"
+#include "cfik_hal/clock.hpp"
+#include "cfik_hal/joint_bus.hpp"
+
+namespace cfik {
+
+template <typename S>
+struct ControlLoopConfig {
+  std::uint32_t period_us = 10000;  ///< control period; dt of the tracking step
+  SolverParams<S> solver{};
+  bool avoidance = true;  ///< false: plain closed-loop IK (Algorithm 1), the scene is ignored
+};
+
+struct ControlLoopCounters {
+  std::uint64_t cycles = 0;
+  std::uint64_t overruns = 0;  ///< cycles whose own work took longer than the period
+  std::uint64_t holds = 0;     ///< cycles that sent no new target
+  std::uint64_t bus_retries = 0;
+  std::uint64_t bus_errors = 0;
+  std::uint64_t invalid_inputs = 0;
+};
+
+template <class Chain, class Spheres, typename S = double>
+class ControlLoop {
+ public:
+  static constexpr int kDof = Chain::kDof;
+  using Scalar = S;
+  using SolverType = Solver<Chain, Spheres, S>;
+  using JointVector = typename SolverType::JointVector;
+
+  /// What one cycle did.
+  struct CycleReport {
+    Status status = Status::hold;
+    hal::Result bus = hal::Result::ok;
+    SolveResult<S> solve{};
+    JointVector q_measured = JointVector::Zero();
+    JointVector q_command = JointVector::Zero();
+    std::uint32_t step_us = 0;  ///< the cycle's own work, measured with the stopwatch
+    int faulty_joint = -1;      ///< first joint whose health is not ok, -1 if none
+    hal::JointHealth health = hal::JointHealth::ok;
+  };
+
+  /// `bus` must be configured for kDof joints and active before the first cycle; `stopwatch`
+  /// measures the cycle's own duration (a monotonic clock). Real-time safe: no (constructs the
+  /// solver).
+  ControlLoop(hal::JointBus& bus, hal::Clock& stopwatch, const ControlLoopConfig<S>& config) noexcept
+      : bus_(bus), stopwatch_(stopwatch), config_(config), solver_(config.solver) {}
+
+  /// One control cycle at nominal time now_us toward `target`, avoiding `scene` (in the arm's
+  /// base frame B). Real-time safe: yes.
+  template <class SceneT>
+  const CycleReport& cycle(std::uint64_t now_us, const Target<S>& target, const SceneT& scene) noexcept {
+    const std::uint64_t t0 = stopwatch_.now_us();
+    ++counters_.cycles;
+    report_ = CycleReport{};
+    report_.bus = read_states(now_us);
+    if (report_.bus == hal::Result::ok) {
+      track(target, scene);
+    } else {
+      report_.status = Status::hold;
+      report_.q_command = have_command_ ? last_command_ : report_.q_measured;
+      if (report_.bus == hal::Result::retry) ++counters_.bus_retries; else ++counters_.bus_errors;
+    }
+    if (report_.status == Status::hold || report_.status == Status::invalid_input) ++counters_.holds;
+    if (report_.status == Status::invalid_input) ++counters_.invalid_inputs;
+    write_commands(now_us);
+    const std::uint64_t t1 = stopwatch_.now_us();
+    report_.step_us = static_cast<std::uint32_t>(t1 > t0 ? t1 - t0 : 0);
+    if (report_.step_us > config_.period_us) ++counters_.overruns;
+    return report_;
+  }
+
+  /// Real-time safe: yes.
+  const ControlLoopCounters& counters() const noexcept { return counters_; }
+  /// Real-time safe: yes.
+  const CycleReport& last_report() const noexcept { return report_; }
+  /// Real-time safe: yes.
+  const ControlLoopConfig<S>& config() const noexcept { return config_; }
+  /// The period as the solver's dt in seconds. Real-time safe: yes.
+  S dt_s() const noexcept { return static_cast<S>(config_.period_us) * S(1e-6); }
+
+ private:
+  hal::Result read_states(std::uint64_t now_us) noexcept {
+    hal::Result r = bus_.read(now_us, states_, static_cast<std::size_t>(kDof));
+    for (int j = 0; j < kDof; ++j) {
+      const hal::JointState& st = states_[j];
+      const double lo = Chain::kQMin[static_cast<std::size_t>(j)];
+      const double hi = Chain::kQMax[static_cast<std::size_t>(j)];
+      if (!std::isfinite(st.position_rad)) {
+        r = hal::Result::error;
+        report_.q_measured[j] = static_cast<S>(lo > 0.0 ? lo : (hi < 0.0 ? hi : 0.0));
+      } else {
+        const double clamped = st.position_rad < lo ? lo : (st.position_rad > hi ? hi : st.position_rad);
+        report_.q_measured[j] = static_cast<S>(clamped);
+      }
+      if (st.health != hal::JointHealth::ok && report_.faulty_joint < 0) {
+        report_.faulty_joint = j;
+        report_.health = st.health;
+      }
+    }
+    return r;
+  }
+
+  template <class SceneT>
+  void track(const Target<S>& target, const SceneT& scene) noexcept {
+    const JointVector& q_now = report_.q_measured;
+    if (config_.avoidance) {
+      report_.solve = solver_.track(target, q_now, scene, dt_s(), report_.q_command);
+    } else {
+      report_.solve = solver_.track(target, q_now, empty_scene_, dt_s(), report_.q_command);
+    }
+    report_.status = report_.solve.status;
+    if (report_.status == Status::hold || report_.status == Status::invalid_input) {
+      report_.q_command = q_now;
+    }
+  }
+
+  void write_commands(std::uint64_t now_us) noexcept {
+    for (int j = 0; j < kDof; ++j) commands_[j].position_rad = static_cast<double>(report_.q_command[j]);
+    // Only an active bus takes commands; the cycle still reports what it would have sent.
+    if (bus_.state() == hal::LifecycleState::active) {
+      (void)bus_.write(now_us, commands_, static_cast<std::size_t>(kDof));
+    }
+    last_command_ = report_.q_command;
+    have_command_ = true;
+  }
+
+  hal::JointBus& bus_;
+  hal::Clock& stopwatch_;
+  ControlLoopConfig<S> config_;
+  SolverType solver_;
+  Scene<S, 1, 1, 1> empty_scene_{};
+  hal::JointState states_[kDof]{};
+  hal::JointCommand commands_[kDof]{};
+  JointVector last_command_ = JointVector::Zero();
+  bool have_command_ = false;
+  ControlLoopCounters counters_{};
+  CycleReport report_{};
+};
+
+/// Timing of a fixed-rate run: how late each cycle started relative to its absolute deadline.
+struct LoopTiming {
+  std::uint64_t cycles = 0;
+  std::uint64_t late_cycles = 0;  ///< started more than one period after their deadline
+  std::uint64_t max_lateness_us = 0;
+  std::uint64_t sum_lateness_us = 0;
+};
+
+/// Runs `n_cycles` cycles at the loop's period on `clock` with absolute deadlines (a late
+/// cycle does not shift later ones). `provider(now_us, target, scene)` fills the cycle's target
+/// and scene; `after(report)` sees every report. Real-time safe: yes if provider and after are.
+template <class Loop, class SceneT, class Provider, class After>
+LoopTiming run_fixed_rate(hal::Clock& clock, Loop& loop, SceneT& scene, std::uint64_t n_cycles,
+                          Provider&& provider, After&& after) noexcept {
+  LoopTiming timing{};
+  const std::uint64_t period = loop.config().period_us;
+  std::uint64_t deadline = clock.now_us();
+  Target<typename Loop::Scalar> target{};
+  for (std::uint64_t k = 0; k < n_cycles; ++k) {
+    clock.sleep_until_us(deadline);
+    const std::uint64_t start = clock.now_us();
+    const std::uint64_t late = start > deadline ? start - deadline : 0;
+    timing.max_lateness_us = late > timing.max_lateness_us ? late : timing.max_lateness_us;
+    timing.sum_lateness_us += late;
+    if (late > period) ++timing.late_cycles;
+    provider(deadline, target, scene);
+    after(loop.cycle(deadline, target, scene));
+    ++timing.cycles;
+    deadline += period;
+  }
+  return timing;
+}
+
+}  // namespace cfik

@@ -1,0 +1,230 @@
+// The collision-free constraints of the CFIK solver: every psi of the robot's spheres against a
+// scene, summed over the pairs with psi > 0, with d(sum psi)/d p_m per robot sphere; and the
+// exact swept-contact check of one control step. Exposed for tests (gradient vs finite
+// differences). All positions in the arm's base frame B. Real-time safe: yes.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Core>
+
+#include "cfik/types.hpp"
+#include "cfik/vo/neighbour.hpp"
+#include "cfik/vo/sphere_box.hpp"
+#include "cfik/vo/sphere_cylinder.hpp"
+#include "cfik/vo/sphere_sphere.hpp"
+
+namespace cfik {
+
+/// How psi is evaluated (see docs/solver.md, "Constraints").
+template <typename S>
+struct ConstraintConfig {
+  S tau_s = S(2);      ///< time window (s), > 0
+  /// dt of the sphere velocities v_m = (p_m(q) - p_m(q0)) / dt_s; 0 = static (v_m = 0).
+  S dt_s = S(0);
+  S nr_factor = S(5);  ///< neighbour region factor (NR_m = nr_factor r_m, widened by speed)
+  S margin_m = S(0);   ///< added to every radius sum / robot sphere radius (m)
+  int self_owner = -1; ///< scene spheres with this owner (>= 0) are skipped
+  /// Pairs with psi > -band_mps also enter dpsi_dp and psi_sphere (the solver keeps pairs just
+  /// outside the velocity obstacle as constraints, so the task step cannot push them back in).
+  /// 0: exactly the pairs with psi > 0 (the errata's sum).
+  S band_mps = S(0);
+};
+
+/// Result of evaluate_constraints for M robot spheres.
+template <typename S, int M>
+struct ConstraintEval {
+  S psi_sum = S(0);   ///< sum of psi over the pairs with psi > 0 (m/s)
+  S psi_max = -std::numeric_limits<S>::infinity();  ///< largest psi of the pairs in the region
+  int active = 0;     ///< pairs with psi > 0
+  int in_region = 0;  ///< pairs inside the neighbour region (evaluated)
+  bool overlap = false;
+  /// d psi_sum / d p_m for every robot sphere m (1/s when dt_s > 0), the velocity dependence
+  /// v_m = (p_m - p_m0) / dt included: d_dv / dt - d_dc for spheres, d_dv / dt + d_dp for shapes.
+  Eigen::Matrix<S, 3, M> dpsi_dp = Eigen::Matrix<S, 3, M>::Zero();
+  /// Sum of psi over each robot sphere's pairs with psi > -band (m/s).
+  Eigen::Matrix<S, 1, M> psi_sphere = Eigen::Matrix<S, 1, M>::Zero();
+  int banded = 0;  ///< pairs with psi > -band (includes the active ones)
+};
+
+namespace solver_detail {
+
+template <typename S>
+inline S bounding_radius(const Vec3<S>& h) noexcept {
+  return h.norm();
+}
+
+}  // namespace solver_detail
+
+/// psi of every (robot sphere, obstacle) pair inside the neighbour region.
+/// p_BS: robot sphere centres now; p_BS0: at q0 (used only when cfg.dt_s > 0); radius_m: robot
+/// radii; speed_bound: a bound on each robot sphere's speed (m/s) for the neighbour region.
+template <typename S, int M, class SceneT>
+inline void evaluate_constraints(const Eigen::Matrix<S, 3, M>& p_BS, const Eigen::Matrix<S, 3, M>& p_BS0,
+                                 const std::array<double, static_cast<std::size_t>(M)>& radius_m, const std::array<S, static_cast<std::size_t>(M)>& speed_bound,
+                                 const SceneT& scene, const ConstraintConfig<S>& cfg,
+                                 ConstraintEval<S, M>& out) noexcept {
+  out.psi_sum = S(0);
+  out.psi_max = -std::numeric_limits<S>::infinity();
+  out.active = 0;
+  out.in_region = 0;
+  out.overlap = false;
+  out.dpsi_dp.setZero();
+  out.psi_sphere.setZero();
+  out.banded = 0;
+  const S band = -cfg.band_mps;
+  const bool moving = cfg.dt_s > S(0);
+  const S inv_dt = moving ? S(1) / cfg.dt_s : S(0);
+  const int ns = scene.sphere_count();
+  const int nb = scene.box_count();
+  const int nc = scene.cylinder_count();
+  for (int m = 0; m < M; ++m) {
+    const auto mi = static_cast<std::size_t>(m);
+    const S r_m = static_cast<S>(radius_m[mi]);
+    const Vec3<S> p_m = p_BS.col(m);
+    const Vec3<S> v_m = moving ? Vec3<S>((p_m - p_BS0.col(m)) * inv_dt) : Vec3<S>(Vec3<S>::Zero());
+    Vec3<S> g = Vec3<S>::Zero();
+    S psi_m = S(0);  // positive pairs
+    S band_m = S(0); // pairs above -band
+    for (int i = 0; i < ns; ++i) {
+      const auto& o = scene.sphere(i);
+      if (cfg.self_owner >= 0 && o.owner == cfg.self_owner) continue;
+      const Vec3<S> c = o.p_B - p_m;
+      const S gap = c.norm() - r_m - o.radius_m;
+      if (!vo::in_neighbour_region(gap, r_m, cfg.nr_factor, o.v_B.norm(), speed_bound[mi], cfg.tau_s)) continue;
+      const auto pp = vo::sphere_sphere(c, r_m + o.radius_m + cfg.margin_m, Vec3<S>(v_m - o.v_B), cfg.tau_s);
+      ++out.in_region;
+      out.overlap = out.overlap || pp.overlap;
+      if (pp.value > out.psi_max) out.psi_max = pp.value;
+      if (pp.value > S(0)) {
+        ++out.active;
+        psi_m += pp.value;
+      }
+      if (pp.value > band) {
+        ++out.banded;
+        band_m += pp.value;
+        g += inv_dt * pp.d_dv - pp.d_dc;
+      }
+    }
+    for (int i = 0; i < nb; ++i) {
+      const auto& o = scene.box(i);
+      const S gap = (p_m - o.X_BO.p).norm() - solver_detail::bounding_radius(o.half_extents_m) - r_m;
+      if (!vo::in_neighbour_region(gap, r_m, cfg.nr_factor, S(0), speed_bound[mi], cfg.tau_s)) continue;
+      const auto ps = vo::sphere_box(p_m, r_m + cfg.margin_m, v_m, o.X_BO, o.half_extents_m, cfg.tau_s);
+      ++out.in_region;
+      out.overlap = out.overlap || ps.overlap;
+      if (ps.value > out.psi_max) out.psi_max = ps.value;
+      if (ps.value > S(0)) {
+        ++out.active;
+        psi_m += ps.value;
+      }
+      if (ps.value > band) {
+        ++out.banded;
+        band_m += ps.value;
+        g += inv_dt * ps.d_dv + ps.d_dp;
+      }
+    }
+    for (int i = 0; i < nc; ++i) {
+      const auto& o = scene.cylinder(i);
+      const S bound = std::sqrt(o.radius_m * o.radius_m + o.half_length_m * o.half_length_m);
+      const S gap = (p_m - o.X_BO.p).norm() - bound - r_m;
+      if (!vo::in_neighbour_region(gap, r_m, cfg.nr_factor, S(0), speed_bound[mi], cfg.tau_s)) continue;
+      const auto ps = vo::sphere_cylinder(p_m, r_m + cfg.margin_m, v_m, o.X_BO, o.radius_m, o.half_length_m,
+                                          cfg.tau_s);
+      ++out.in_region;
+      out.overlap = out.overlap || ps.overlap;
+      if (ps.value > out.psi_max) out.psi_max = ps.value;
+      if (ps.value > S(0)) {
+        ++out.active;
+        psi_m += ps.value;
+      }
+      if (ps.value > band) {
+        ++out.banded;
+        band_m += ps.value;
+        g += inv_dt * ps.d_dv + ps.d_dp;
+      }
+    }
+    out.dpsi_dp.col(m) = g;
+    out.psi_sphere(m) = band_m;
+    out.psi_sum += psi_m;
+  }
+}
+
+/// True when some robot sphere, moving linearly from p_BS0 to p_BS1 during [0, dt_s], touches an
+/// obstacle it did not already touch at the start (sphere obstacles keep their velocity; static
+/// shapes through their VO with tau = dt_s, i.e. the swept segment). Exact, no neighbour filter.
+template <typename S, int M, class SceneT>
+inline bool swept_contact(const Eigen::Matrix<S, 3, M>& p_BS0, const Eigen::Matrix<S, 3, M>& p_BS1,
+                          const std::array<double, static_cast<std::size_t>(M)>& radius_m, const SceneT& scene, S dt_s, S margin_m,
+                          int self_owner) noexcept {
+  const S inv_dt = S(1) / dt_s;
+  for (int m = 0; m < M; ++m) {
+    const S r_m = static_cast<S>(radius_m[static_cast<std::size_t>(m)]);
+    const Vec3<S> p0 = p_BS0.col(m);
+    const Vec3<S> dp = p_BS1.col(m) - p0;
+    const S travel = dp.norm();
+    for (int i = 0; i < scene.sphere_count(); ++i) {
+      const auto& o = scene.sphere(i);
+      if (self_owner >= 0 && o.owner == self_owner) continue;
+      const S R = r_m + o.radius_m + margin_m;
+      const Vec3<S> d0 = p0 - o.p_B;
+      const S d0n = d0.norm();
+      if (d0n <= R) continue;  // already in contact: judged by psi, not here
+      const Vec3<S> w = dp - o.v_B * dt_s;  // relative displacement over the step
+      const S ww = w.squaredNorm();
+      if (d0n - R > std::sqrt(ww)) continue;
+      S s = ww > S(0) ? -d0.dot(w) / ww : S(0);
+      s = s < S(0) ? S(0) : (s > S(1) ? S(1) : s);
+      if ((d0 + s * w).norm() <= R) return true;
+    }
+    const Vec3<S> v = dp * inv_dt;
+    for (int i = 0; i < scene.box_count(); ++i) {
+      const auto& o = scene.box(i);
+      const S rr = r_m + margin_m;
+      if ((p0 - o.X_BO.p).norm() - solver_detail::bounding_radius(o.half_extents_m) - rr > travel) continue;
+      if (vo::sphere_box(p0, rr, Vec3<S>::Zero().eval(), o.X_BO, o.half_extents_m, dt_s).overlap) continue;
+      if (vo::sphere_box(p0, rr, v, o.X_BO, o.half_extents_m, dt_s).value > S(0)) return true;
+    }
+    for (int i = 0; i < scene.cylinder_count(); ++i) {
+      const auto& o = scene.cylinder(i);
+      const S rr = r_m + margin_m;
+      const S bound = std::sqrt(o.radius_m * o.radius_m + o.half_length_m * o.half_length_m);
+      if ((p0 - o.X_BO.p).norm() - bound - rr > travel) continue;
+      const Vec3<S> zero = Vec3<S>::Zero();
+      if (vo::sphere_cylinder(p0, rr, zero, o.X_BO, o.radius_m, o.half_length_m, dt_s).overlap) continue;
+      if (vo::sphere_cylinder(p0, rr, v, o.X_BO, o.radius_m, o.half_length_m, dt_s).value > S(0)) return true;
+    }
+  }
+  return false;
+}
+
+/// psi summed over the pairs with psi > 0 at q, and its gradient grad = sum_m J_m(q)^T
+/// d psi / d p_m (errata, "Gradient"), with v_m = (p_m(q) - p_m(q0)) / cfg.dt_s (static when
+/// dt_s = 0). Every pair is evaluated (no neighbour filter). For tests and tools; the solver
+/// computes the same quantities in place. Real-time safe: yes.
+template <class Chain, class Spheres, typename S, class SceneT>
+inline ConstraintEval<S, Spheres::kSpheres> constraint_gradient(const Eigen::Matrix<S, Chain::kDof, 1>& q,
+                                                                const Eigen::Matrix<S, Chain::kDof, 1>& q0,
+                                                                const SceneT& scene, const ConstraintConfig<S>& cfg,
+                                                                Eigen::Matrix<S, Chain::kDof, 1>& grad) noexcept {
+  constexpr int M = Spheres::kSpheres;
+  typename Chain::template Frames<S> f;
+  Eigen::Matrix<S, 3, M> p0, p;
+  Chain::link_frames(q0, f);
+  Spheres::centres(f, p0);
+  Chain::link_frames(q, f);
+  Spheres::centres(f, p);
+  std::array<S, static_cast<std::size_t>(M)> unbounded;
+  unbounded.fill(std::numeric_limits<S>::infinity());
+  ConstraintEval<S, M> ev;
+  evaluate_constraints(p, p0, Spheres::kRadius, unbounded, scene, cfg, ev);
+  std::array<Eigen::Matrix<S, 3, Chain::kDof>, static_cast<std::size_t>(M)> J;
+  Spheres::jacobians(f, p, J);
+  grad.setZero();
+  for (int m = 0; m < M; ++m) grad.noalias() += J[static_cast<std::size_t>(m)].transpose() * ev.dpsi_dp.col(m);
+  return ev;
+}
+
+}  // namespace cfik

@@ -1,0 +1,77 @@
+// Damped least squares and null-space stacking for the CFIK solver. Every solve is an LLT of a
+// small symmetric positive definite matrix (J J^T + lambda^2 I, at most 6x6); no SVD: with
+// lambda^2 > 0 the system is always positive definite, so no rank decision is needed.
+// Real-time safe: yes (fixed-size Eigen, no allocation).
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+namespace cfik::solver_detail {
+
+/// dq = J^T (J J^T + lambda2 I)^-1 e. When N is given it receives the (damped) null-space
+/// projector I - J^T (J J^T + lambda2 I)^-1 J. Returns false when the factorisation failed.
+template <typename S, int R, int N>
+inline bool dls(const Eigen::Matrix<S, R, N>& J, const Eigen::Matrix<S, R, 1>& e, S lambda2,
+                Eigen::Matrix<S, N, 1>& dq, Eigen::Matrix<S, N, N>* null_projector) noexcept {
+  Eigen::Matrix<S, R, R> A = J * J.transpose();
+  A.diagonal().array() += lambda2;
+  const Eigen::LLT<Eigen::Matrix<S, R, R>> llt(A);
+  if (llt.info() != Eigen::Success) return false;
+  dq.noalias() = J.transpose() * llt.solve(e);
+  if (null_projector != nullptr) {
+    // Column by column: a matrix right-hand side would take Eigen's blocked triangular solve,
+    // whose workspace code references malloc/free (see docs/cross.md).
+    Eigen::Matrix<S, R, N> AiJ;
+    for (int c = 0; c < N; ++c) AiJ.col(c) = llt.solve(J.col(c));
+    null_projector->setIdentity();
+    null_projector->noalias() -= J.transpose() * AiJ;
+  }
+  return true;
+}
+
+/// Adds a scalar task a . dq = b below the tasks already in dq, inside their null space Np,
+/// and removes its direction from Np (recursive task-priority stacking, damped by lambda2).
+/// Returns false when the task has no room left in the null space (|Np a| ~ 0).
+template <typename S, int N>
+inline bool stack_scalar_task(const Eigen::Matrix<S, N, 1>& a, S b, S lambda2, Eigen::Matrix<S, N, 1>& dq,
+                              Eigen::Matrix<S, N, N>& Np) noexcept {
+  const Eigen::Matrix<S, N, 1> u = Np * a;
+  const S au = a.dot(u);
+  if (!(au > S(0))) return false;
+  const S denom = au + lambda2;
+  dq += u * ((b - a.dot(dq)) / denom);
+  Np.noalias() -= (u / denom) * u.transpose();
+  return true;
+}
+
+/// Scales dq uniformly so that |dq_i| <= cap_i for every i (keeps the direction).
+template <typename S, int N>
+inline void limit_step(Eigen::Matrix<S, N, 1>& dq, const Eigen::Matrix<S, N, 1>& cap) noexcept {
+  S scale = S(1);
+  for (int i = 0; i < N; ++i) {
+    const S a = dq[i] < S(0) ? -dq[i] : dq[i];
+    if (a * scale > cap[i]) scale = cap[i] / a;
+  }
+  if (scale < S(1)) dq *= scale;
+}
+
+/// Safety first under a step cap: scales the avoidance part a to fit |a_i| <= cap_i, then adds
+/// the largest fraction t in [0, 1] of the task part b that keeps |a_i + t b_i| <= cap_i.
+template <typename S, int N>
+inline void limit_split_step(const Eigen::Matrix<S, N, 1>& a, const Eigen::Matrix<S, N, 1>& b,
+                             const Eigen::Matrix<S, N, 1>& cap, Eigen::Matrix<S, N, 1>& dq) noexcept {
+  Eigen::Matrix<S, N, 1> av = a;
+  limit_step(av, cap);
+  S t = S(1);
+  for (int i = 0; i < N; ++i) {
+    if (b[i] == S(0)) continue;
+    // |av_i + t b_i| <= cap_i  <=>  t <= (cap_i - sign(b_i) av_i) / |b_i|
+    const S ab = b[i] < S(0) ? -b[i] : b[i];
+    const S room = (b[i] > S(0) ? cap[i] - av[i] : cap[i] + av[i]) / ab;
+    if (room < t) t = room > S(0) ? room : S(0);
+  }
+  dq = av + t * b;
+}
+
+}  // namespace cfik::solver_detail

@@ -1,0 +1,90 @@
+// Parameters, targets and results of the CFIK solver (docs/solver.md explains every field).
+// Units: metres, radians, seconds; psi (the constraint factor) is in m/s. All geometry is in
+// the arm's base frame B. Real-time safe: yes (plain data, no allocation).
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "cfik/status.hpp"
+#include "cfik/types.hpp"
+
+namespace cfik {
+
+/// Tuning of Solver. The first six fields carry the paper's defaults (Section 6.1).
+template <typename S>
+struct SolverParams {
+  S tau_s = S(2);           ///< velocity-obstacle time window tau (s), > 0
+  S gamma = S(0.5);         ///< avoidance gain: upper bound of the gradient step q -= gamma * grad psi
+  S eps_pos_m = S(1e-6);    ///< converged when every axis of the position error is <= this (m)
+  S eps_rot_rad = S(1e-6);  ///< ... and the rotation error angle is <= this (rad)
+  S nr_factor = S(5);       ///< neighbour region NR_m = nr_factor * r_m (widened by speed, errata 6.1)
+  S margin_m = S(0);        ///< extra clearance added to every sphere-sphere radius sum (m), >= 0
+  /// If > 0, replaces eps_pos_m / eps_rot_rad: converged when ||[p_err; rot_err]||_2 <= this
+  /// (the TRAC-IK protocol's criterion; metres and radians stacked).
+  S eps_pose_norm = S(0);
+  /// Damped least squares: lambda^2 = damping^2 + damping_error_gain * ||e||^2 (adaptive,
+  /// Levenberg-Marquardt style: heavy far from the target and near singularities where the
+  /// steps stall, vanishing near convergence for a fast final approach).
+  S damping = S(1e-3);
+  S damping_error_gain = S(0.05);
+  S max_step_rad = S(0.6);  ///< solve: the largest joint change of one iteration (step limiting)
+  int max_iterations = 100;  ///< solve: iterations per attempt (fixed budget)
+  int max_restarts = 60;     ///< solve: random restarts after the seed attempt (fixed budget)
+  /// solve: restart early when ||e|| has not dropped below stall_ratio times its value
+  /// stall_window iterations earlier (and the error is not yet small).
+  int stall_window = 6;
+  S stall_ratio = S(0.5);
+  int track_iterations = 8;  ///< track: iterations per call (fixed budget)
+  std::uint64_t seed = 1;    ///< seed of the restart generator (re-seeded at every solve call)
+  /// solve: the dt that turns configuration changes into sphere velocities,
+  /// v_m = (p_m(q) - p_m(q_seed)) / solve_dt_s. 0 (the default) means a static check: the
+  /// returned configuration is held (v_m = 0) and must be clear of the moving obstacles over tau.
+  S solve_dt_s = S(0);
+  bool nullspace_avoidance = true;  ///< project the avoidance step into the task null space first
+  /// psi target of the avoidance step: it aims at sum(psi) = -psi_clearance (m/s), so that a
+  /// step ends strictly outside the velocity obstacle instead of creeping towards its boundary.
+  S psi_clearance = S(0.01);
+  /// Scene spheres whose owner equals this (>= 0) are ignored (the arm's own published spheres).
+  int self_owner = -1;
+};
+
+enum class TaskMode : std::uint8_t {
+  pose,      ///< 6-D: position and orientation of E
+  position,  ///< 3-D: position of E only (the rotation of X_BT is ignored, not even checked)
+};
+
+/// A scalar position task on a named point of the chain (Chain::point(i)):
+/// direction_B . p_BP(q) = target_m. Lower priority than the end-effector task, in order.
+template <typename S>
+struct PointTask {
+  int point = 0;                          ///< index into the model's points (e.g. points::k_wrist)
+  Vec3<S> direction_B = Vec3<S>::UnitX();  ///< non-zero; normalised by the solver
+  S target_m = S(0);
+};
+
+inline constexpr int kMaxPointTasks = 4;
+
+template <typename S>
+struct Target {
+  Pose<S> X_BT;  ///< target pose of E in B (R orthonormal to 1e-6)
+  TaskMode mode = TaskMode::pose;
+  std::array<PointTask<S>, kMaxPointTasks> tasks{};
+  int n_tasks = 0;  ///< 0..kMaxPointTasks
+};
+
+template <typename S>
+struct SolveResult {
+  Status status = Status::invalid_input;
+  int iterations = 0;     ///< iterations used (all attempts)
+  int restarts = 0;       ///< random restarts used (solve); 0 for track
+  S pos_err_m = S(0);     ///< Euclidean norm of p_T - p_E at the returned configuration
+  S rot_err_rad = S(0);   ///< angle of R_T R_E^T (0 in position mode)
+  S max_psi = S(0);       ///< largest psi at the returned configuration; -inf when no pair counted
+  int active_pairs = 0;   ///< pairs with psi > 0 at the returned configuration
+  bool overlap = false;   ///< some robot sphere overlaps an obstacle at the returned configuration
+  int pairs_in_region = 0;  ///< pairs inside the neighbour region at the returned configuration
+  S task_err_m = S(0);    ///< largest |error| of the point tasks at the returned configuration
+};
+
+}  // namespace cfik

@@ -1,0 +1,458 @@
+// The CFIK solver (the paper's Algorithms 1 and 2 as ../shared/paper/ERRATA.md defines them):
+// one-shot IK with random restarts (solve) and one control step (track), collision-free
+// against a scene of moving spheres and static boxes / cylinders, generic over any generated
+// arm model (Chain) and sphere set (Spheres), float or double. docs/solver.md describes the
+// algorithm, the parameters and every status. Everything is in the arm's base frame B.
+// Real-time safe: yes for every member (fixed-size Eigen, workspace in the object, no heap,
+// no exceptions, fixed iteration budgets). Not thread-safe: one Solver per thread.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <type_traits>
+
+#include <Eigen/Core>
+
+#include "cfik/solver/core.hpp"
+#include "cfik/solver/joint_limits.hpp"
+#include "cfik/solver/params.hpp"
+#include "cfik/solver/rng.hpp"
+#include "cfik/solver/validate.hpp"
+#include "cfik/status.hpp"
+
+namespace cfik {
+
+template <class Chain, class Spheres, typename S = double>
+class Solver {
+ public:
+  static constexpr int kDof = Chain::kDof;
+  static constexpr int kSpheres = Spheres::kSpheres;
+  using JointVector = Eigen::Matrix<S, kDof, 1>;
+
+  explicit Solver(const SolverParams<S>& params = SolverParams<S>{}) noexcept : p_(params) {
+    for (int i = 0; i < kDof; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      q_min_[i] = solver_detail::limit_in<S>(Chain::kQMin[k], true);
+      q_max_[i] = solver_detail::limit_in<S>(Chain::kQMax[k], false);
+      v_max_[i] = static_cast<S>(Chain::kVMax[k]);
+    }
+  }
+
+  const SolverParams<S>& params() const noexcept { return p_; }
+  /// Replaces the parameters (checked at the next call). Real-time safe: yes.
+  void set_params(const SolverParams<S>& params) noexcept { p_ = params; }
+
+  /// One-shot IK from q_seed to `target` (Algorithm 1; Algorithm 2 when the scene has
+  /// obstacles): damped Newton iterations with the Table 1 wrap rule, random restarts (seeded,
+  /// deterministic) when an attempt stalls. q_out is always inside the position limits:
+  /// converged -> the solution; off_target -> the best collision-free configuration found;
+  /// hold -> q_seed (nothing collision-free found); invalid_input -> q_seed made safe.
+  template <class SceneT>
+  SolveResult<S> solve(const Target<S>& target, const JointVector& q_seed, const SceneT& scene,
+                       JointVector& q_out) noexcept {
+    return solve_impl(target, q_seed, &scene, q_out);
+  }
+  SolveResult<S> solve(const Target<S>& target, const JointVector& q_seed, JointVector& q_out) noexcept {
+    return solve_impl<solver_detail::NoScene>(target, q_seed, nullptr, q_out);
+  }
+
+  /// One control step of period dt_s from q_now toward `target` (Algorithm 2): at most
+  /// track_iterations iterations inside the box [q_min, q_max] and |q_cmd - q_now| <= vmax dt_s
+  /// (clamped, never wrapped). The final command is checked against holding before it is
+  /// returned; statuses: converged, off_target (collision-free, not there yet), evading
+  /// (collision predicted even when holding; the step lowers the worst psi), hold
+  /// (q_cmd = q_now), invalid_input (q_cmd = q_now made safe).
+  template <class SceneT>
+  SolveResult<S> track(const Target<S>& target, const JointVector& q_now, const SceneT& scene, S dt_s,
+                       JointVector& q_cmd) noexcept {
+    return track_impl(target, q_now, &scene, dt_s, q_cmd);
+  }
+  SolveResult<S> track(const Target<S>& target, const JointVector& q_now, S dt_s, JointVector& q_cmd) noexcept {
+    return track_impl<solver_detail::NoScene>(target, q_now, nullptr, dt_s, q_cmd);
+  }
+
+ private:
+  using Core = solver_detail::Core<Chain, Spheres, S>;
+  using Eval = solver_detail::Eval<S>;
+  using AvoidMode = solver_detail::AvoidMode;
+
+  template <class SceneT>
+  bool inputs_valid(const Target<S>& target, const JointVector& q, const SceneT* scene) const noexcept {
+    if (!solver_detail::params_valid(p_)) return false;
+    if (!solver_detail::target_valid(target, Chain::kPoints)) return false;
+    if (!solver_detail::within_limits<S, kDof>(q, Chain::kQMin, Chain::kQMax))
+      return false;
+    if constexpr (!std::is_same_v<SceneT, solver_detail::NoScene>) {
+      if (!solver_detail::scene_valid<S>(*scene)) return false;
+    } else {
+      (void)scene;
+    }
+    return true;
+  }
+
+  template <class SceneT>
+  static bool has_obstacles(const SceneT* scene) noexcept {
+    if constexpr (std::is_same_v<SceneT, solver_detail::NoScene>) {
+      (void)scene;
+      return false;
+    } else {
+      return scene->sphere_count() + scene->box_count() + scene->cylinder_count() > 0;
+    }
+  }
+
+  ConstraintConfig<S> config(S dt) const noexcept {
+    ConstraintConfig<S> c;
+    c.tau_s = p_.tau_s;
+    c.dt_s = dt;
+    c.nr_factor = p_.nr_factor;
+    c.margin_m = p_.margin_m;
+    c.self_owner = p_.self_owner;
+    c.band_mps = S(2) * p_.psi_clearance;
+    return c;
+  }
+
+  static void fill(SolveResult<S>& r, const Eval& ev) noexcept {
+    r.pos_err_m = ev.pos_norm;
+    r.rot_err_rad = ev.rot;
+    r.max_psi = ev.psi_max;
+    r.active_pairs = ev.active;
+    r.overlap = ev.overlap;
+    r.pairs_in_region = ev.in_region;
+    r.task_err_m = ev.task_max;
+  }
+
+  void clamp_into_limits(JointVector& q) const noexcept {
+    for (int i = 0; i < kDof; ++i) q[i] = solver_detail::clamp(q[i], q_min_[i], q_max_[i]);
+  }
+
+  void random_configuration(JointVector& q) noexcept {
+    for (int i = 0; i < kDof; ++i) {
+      q[i] = static_cast<S>(rng_.uniform(static_cast<double>(q_min_[i]), static_cast<double>(q_max_[i])));
+    }
+  }
+
+  template <class SceneT>
+  SolveResult<S> solve_impl(const Target<S>& target, const JointVector& q_seed, const SceneT* scene,
+                            JointVector& q_out) noexcept {
+    SolveResult<S> r;
+    if (!inputs_valid(target, q_seed, scene)) {
+      solver_detail::make_safe<S, kDof>(q_seed, Chain::kQMin, Chain::kQMax, q_out);
+      r.status = Status::invalid_input;
+      return r;
+    }
+    const bool obstacles = has_obstacles(scene);
+    const SceneT* sc = obstacles ? scene : nullptr;
+    const ConstraintConfig<S> cfg = config(p_.solve_dt_s);
+    core_.set_target(target);
+    rng_.reseed(p_.seed);
+    JointVector q = q_seed;
+    clamp_into_limits(q);
+    if (obstacles) {  // reference of the sphere velocities: the arm's current configuration
+      Chain::link_frames(q, core_.frames());
+      Spheres::centres(core_.frames(), core_.centres0());
+    }
+    const JointVector cap = JointVector::Constant(p_.max_step_rad);
+    bool have_best = false;
+    S best_V = std::numeric_limits<S>::infinity();
+    Eval best_ev;
+    const int window = p_.stall_window;
+    std::array<S, solver_detail::kMaxStallWindow + 1> hist{};
+    const S stall_ratio2 = p_.stall_ratio * p_.stall_ratio;
+    for (int attempt = 0; attempt <= p_.max_restarts; ++attempt) {
+      if (attempt > 0) {
+        random_configuration(q);
+        ++r.restarts;
+      }
+      for (int k = 0;; ++k) {
+        const Eval ev = core_.evaluate(q, p_, sc, cfg, true);
+        const bool clear = !(ev.psi_max > S(0));
+        if (clear && ev.task_ok) {
+          q_out = q;
+          r.status = Status::converged;
+          fill(r, ev);
+          return r;
+        }
+        if (clear && ev.V < best_V) {
+          best_V = ev.V;
+          best_q_ = q;
+          best_ev = ev;
+          have_best = true;
+        }
+        if (k >= p_.max_iterations) break;
+        // Stall: the error did not shrink enough over the last `window` iterations.
+        hist[static_cast<std::size_t>(k % (window + 1))] = ev.V;
+        if (k >= window && ev.V > stall_ratio2 * hist[static_cast<std::size_t>((k - window) % (window + 1))]) break;
+        const bool avoid = obstacles && ev.banded > 0;
+        if (!core_.compute_step(p_, ev, avoid, mode())) break;
+        solver_detail::limit_step<S, kDof>(core_.dq(), cap);
+        if (lock_saturated(q)) {
+          if (!core_.compute_step(p_, ev, avoid, mode(), &locked_, &dq_fixed_)) break;
+          solver_detail::limit_step<S, kDof>(core_.dq(), cap);
+        }
+        const JointVector& dq = core_.dq();
+        q += dq;
+        for (int i = 0; i < kDof; ++i) q[i] = solver_detail::wrap_table1(q[i], q_min_[i], q_max_[i]);
+        ++r.iterations;
+      }
+    }
+    if (have_best) {
+      q_out = best_q_;
+      r.status = Status::off_target;
+      fill(r, best_ev);
+    } else {
+      q_out = q_seed;
+      clamp_into_limits(q_out);
+      r.status = Status::hold;
+      Eval ev = core_.evaluate(q_out, p_, sc, cfg, true);
+      fill(r, ev);
+    }
+    return r;
+  }
+
+  // Joints that q + dq moves out of their range where the Table 1 wrap would clamp them: they
+  // are locked on that limit (locked_, dq_fixed_). Returns true when any is.
+  bool lock_saturated(const JointVector& q) noexcept {
+    const JointVector& dq = core_.dq();
+    bool any = false;
+    for (int i = 0; i < kDof; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      const S next = q[i] + dq[i];
+      const S w = solver_detail::wrap_table1(next, q_min_[i], q_max_[i]);
+      const bool clamped = (next < q_min_[i] && w == q_min_[i]) || (next > q_max_[i] && w == q_max_[i]);
+      locked_[k] = clamped;
+      dq_fixed_[i] = clamped ? w - q[i] : S(0);
+      any = any || clamped;
+    }
+    return any;
+  }
+
+  AvoidMode mode() const noexcept { return p_.nullspace_avoidance ? AvoidMode::nullspace : AvoidMode::priority; }
+
+  // One tracking pass from q_now inside [lo_, hi_]. Returns the best iterate in cand_ (and its
+  // evaluation, the core's centres are re-evaluated at it): the collision-free one (psi <= 0)
+  // with the smallest task error, else the one with the smallest worst psi. `fresh`: the core
+  // was just evaluated at q_now (ev_now).
+  template <class SceneT>
+  Eval track_pass(const JointVector& q_now, const SceneT* sc, const ConstraintConfig<S>& cfg, AvoidMode m,
+                  const Eval& ev_now, bool fresh, int& iterations) noexcept {
+    JointVector q = q_now;
+    Eval ev = fresh ? ev_now : core_.evaluate(q, p_, sc, cfg, false);
+    cand_ = q;
+    Eval best = ev;
+    bool best_is_last = true;
+    for (int it = 0; it < p_.track_iterations; ++it) {
+      if (ev.task_ok && !(ev.psi_max > S(0))) break;
+      const bool avoid = sc != nullptr && ev.banded > 0;
+      if (!core_.compute_step(p_, ev, avoid, m)) break;
+      limit_track_step();
+      // Active set on the box: joints the step pushes out of [lo, hi] are held on that bound and
+      // the others redo the step (one round).
+      if (lock_at_box(q, avoid)) {
+        if (!core_.compute_step(p_, ev, avoid, m, &locked_, &dq_fixed_)) break;
+        limit_track_step();
+      }
+      const JointVector& dq = core_.dq();
+      JointVector next = q + dq;
+      S moved = S(0);
+      for (int i = 0; i < kDof; ++i) {
+        next[i] = solver_detail::clamp(next[i], lo_[i], hi_[i]);
+        const S d = std::abs(next[i] - q[i]);
+        moved = d > moved ? d : moved;
+      }
+      if (!(moved > std::numeric_limits<S>::epsilon())) break;
+      q = next;
+      ++iterations;
+      ev = core_.evaluate(q, p_, sc, cfg, false);
+      if (better(ev, best)) {
+        best = ev;
+        cand_ = q;
+        best_is_last = true;
+      } else {
+        best_is_last = false;
+      }
+    }
+    if (!best_is_last && sc != nullptr) core_.evaluate(cand_, p_, sc, cfg, false);  // centres at cand_
+    return best;
+  }
+
+  // Scales the last step to the per-iteration cap vmax dt; an avoidance-first step keeps its
+  // avoidance part and gives the task what is left.
+  void limit_track_step() noexcept {
+    JointVector& dq = core_.dq();
+    if (core_.split()) {
+      const JointVector task = dq - core_.dq_avoid();
+      solver_detail::limit_split_step<S, kDof>(core_.dq_avoid(), task, step_cap_, dq);
+    } else {
+      solver_detail::limit_step<S, kDof>(dq, step_cap_);
+    }
+  }
+
+  // Joints that q + dq moves out of their position range, or, while avoiding (the avoidance
+  // part must not be clipped), out of the box [lo_, hi_] (position and velocity limits): locked
+  // on the bound (locked_, dq_fixed_). Returns true when any is. Without avoidance the velocity
+  // box only scales and clips the step (its direction then follows the task).
+  bool lock_at_box(const JointVector& q, bool velocity_box) noexcept {
+    const JointVector& dq = core_.dq();
+    bool any = false;
+    for (int i = 0; i < kDof; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      const S next = q[i] + dq[i];
+      const bool out = velocity_box ? (next < lo_[i] || next > hi_[i]) : (next < q_min_[i] || next > q_max_[i]);
+      locked_[k] = out;
+      dq_fixed_[i] = out ? solver_detail::clamp(next, lo_[i], hi_[i]) - q[i] : S(0);
+      any = any || out;
+    }
+    return any;
+  }
+
+  // Safety first: a collision-free iterate beats any other; among them the smaller task error
+  // wins; among colliding ones the smaller worst psi.
+  static bool better(const Eval& a, const Eval& b) noexcept {
+    const bool ca = !(a.psi_max > S(0));
+    const bool cb = !(b.psi_max > S(0));
+    if (ca != cb) return ca;
+    if (ca) return a.V < b.V;
+    return a.psi_max < b.psi_max;
+  }
+
+  template <class SceneT>
+  SolveResult<S> track_impl(const Target<S>& target, const JointVector& q_now, const SceneT* scene, S dt_s,
+                            JointVector& q_cmd) noexcept {
+    SolveResult<S> r;
+    if (!inputs_valid(target, q_now, scene) || !std::isfinite(dt_s) || !(dt_s > S(0))) {
+      solver_detail::make_safe<S, kDof>(q_now, Chain::kQMin, Chain::kQMax, q_cmd);
+      r.status = Status::invalid_input;
+      return r;
+    }
+    const bool obstacles = has_obstacles(scene);
+    const SceneT* sc = obstacles ? scene : nullptr;
+    const ConstraintConfig<S> cfg = config(dt_s);
+    core_.set_target(target);
+    JointVector q0 = q_now;
+    clamp_into_limits(q0);
+    velocity_box(q0, dt_s);
+    if (obstacles) {
+      Chain::link_frames(q0, core_.frames());
+      Spheres::centres(core_.frames(), core_.centres0());
+      sphere_speed_bounds();
+    }
+    // Holding: v_m = 0 at q_now.
+    const Eval ev_hold = core_.evaluate(q0, p_, sc, cfg, false);
+    const Eval ev = track_pass(q0, sc, cfg, mode(), ev_hold, true, r.iterations);
+    if constexpr (std::is_same_v<SceneT, solver_detail::NoScene>) {
+      q_cmd = cand_;
+      r.status = ev.task_ok ? Status::converged : Status::off_target;
+      fill(r, ev);
+      return r;
+    } else {
+      if (!obstacles) {
+        q_cmd = cand_;
+        r.status = ev.task_ok ? Status::converged : Status::off_target;
+        fill(r, ev);
+        return r;
+      }
+      Eval best = ev;
+      bool safe = candidate_safe(ev, *scene, dt_s);
+      // The null space could not clear the collision (unsafe), or clearing it there left no
+      // progress on the task: avoidance first (errata, fallback), and keep the better command.
+      const bool stalled = !best.task_ok && !(best.V < ev_hold.V);
+      if ((!safe || stalled) && mode() == AvoidMode::nullspace) {
+        q_first_ = cand_;
+        const Eval ev2 = track_pass(q0, sc, cfg, AvoidMode::priority, ev_hold, false, r.iterations);
+        const bool safe2 = candidate_safe(ev2, *scene, dt_s);
+        if ((safe2 && (!safe || ev2.V < best.V)) || (!safe && !safe2 && ev2.psi_max < best.psi_max)) {
+          best = ev2;
+          safe = safe2;
+        } else {
+          cand_ = q_first_;
+          if (safe) core_.evaluate(cand_, p_, sc, cfg, false);  // centres back at the first candidate
+        }
+      }
+      if (safe) {
+        q_cmd = cand_;
+        r.status = best.task_ok ? Status::converged : Status::off_target;
+        fill(r, best);
+        return r;
+      }
+      const bool hold_clear = !(ev_hold.psi_max > S(0));
+      if (!hold_clear && best.psi_max < ev_hold.psi_max && !swept_contact_at(cand_, *scene, dt_s)) {
+        q_cmd = cand_;
+        r.status = Status::evading;
+        fill(r, best);
+        return r;
+      }
+      q_cmd = q0;
+      r.status = Status::hold;
+      fill(r, ev_hold);
+      return r;
+    }
+  }
+
+  // [lo_, hi_] = [q_min, q_max] intersected with q0 -+ vmax dt, rounded inwards so that even in
+  // float |q - q0| <= vmax dt holds exactly (checked in double).
+  void velocity_box(const JointVector& q0, S dt_s) noexcept {
+    const S inf = std::numeric_limits<S>::infinity();
+    for (int i = 0; i < kDof; ++i) {
+      const double vd = Chain::kVMax[static_cast<std::size_t>(i)] * static_cast<double>(dt_s);
+      const double qd = static_cast<double>(q0[i]);
+      S lo = q0[i] - v_max_[i] * dt_s;
+      S hi = q0[i] + v_max_[i] * dt_s;
+      while (qd - static_cast<double>(lo) > vd && lo < q0[i]) lo = std::nextafter(lo, inf);
+      while (static_cast<double>(hi) - qd > vd && hi > q0[i]) hi = std::nextafter(hi, -inf);
+      lo_[i] = lo > q_min_[i] ? lo : q_min_[i];
+      hi_[i] = hi < q_max_[i] ? hi : q_max_[i];
+      step_cap_[i] = v_max_[i] * dt_s;
+    }
+  }
+
+  // The sphere speed bound of the neighbour region at q_now: sum over the joints moving sphere
+  // m of (distance to the joint axis point) * vmax_j >= |J_m column j| vmax_j summed.
+  void sphere_speed_bounds() noexcept {
+    auto& f = core_.frames();
+    auto& bound = core_.speed_bound();
+    const auto& c0 = core_.centres0();
+    for (int m = 0; m < kSpheres; ++m) {
+      const int link = Spheres::kLink[static_cast<std::size_t>(m)];
+      S b = S(0);
+      for (int j = 0; j < link && j < kDof; ++j) {
+        b += (c0.col(m) - f.p_BJ[static_cast<std::size_t>(j)]).norm() * v_max_[j];
+      }
+      bound[static_cast<std::size_t>(m)] = b;
+    }
+  }
+
+  // The last evaluated candidate (ev, centres in the core) is collision-free: no psi > 0 and
+  // no new contact while moving there during dt.
+  template <class SceneT>
+  bool candidate_safe(const Eval& ev, const SceneT& scene, S dt_s) noexcept {
+    if (ev.psi_max > S(0)) return false;
+    return !swept_contact(core_.centres0(), core_.centres(), Spheres::kRadius, scene, dt_s, p_.margin_m,
+                          p_.self_owner);
+  }
+
+  template <class SceneT>
+  bool swept_contact_at(const JointVector& q, const SceneT& scene, S dt_s) noexcept {
+    Chain::link_frames(q, core_.frames());
+    Spheres::centres(core_.frames(), c1_);
+    return swept_contact(core_.centres0(), c1_, Spheres::kRadius, scene, dt_s, p_.margin_m, p_.self_owner);
+  }
+
+  SolverParams<S> p_;
+  Rng rng_{1};
+  Core core_{};
+  JointVector q_min_ = JointVector::Zero();
+  JointVector q_max_ = JointVector::Zero();
+  JointVector v_max_ = JointVector::Zero();
+  JointVector lo_ = JointVector::Zero();
+  JointVector hi_ = JointVector::Zero();
+  JointVector step_cap_ = JointVector::Zero();
+  JointVector cand_ = JointVector::Zero();
+  JointVector q_first_ = JointVector::Zero();
+  JointVector best_q_ = JointVector::Zero();
+  JointVector dq_fixed_ = JointVector::Zero();
+  std::array<bool, static_cast<std::size_t>(kDof)> locked_{};
+  Eigen::Matrix<S, 3, kSpheres> c1_ = Eigen::Matrix<S, 3, kSpheres>::Zero();
+};
+
+}  // namespace cfik

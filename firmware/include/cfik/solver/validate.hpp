@@ -1,0 +1,79 @@
+// Input checks of the CFIK solver (Status::invalid_input). Real-time safe: yes.
+#pragma once
+
+#include <cmath>
+
+#include "cfik/solver/params.hpp"
+#include "cfik/solver/task.hpp"
+
+namespace cfik::solver_detail {
+
+inline constexpr double kRotationTolerance = 1e-6;  // |R^T R - I| entries
+inline constexpr int kMaxStallWindow = 32;
+
+template <typename S>
+inline bool finite(S v) noexcept {
+  return std::isfinite(v);
+}
+
+template <typename S>
+inline bool params_valid(const SolverParams<S>& p) noexcept {
+  const bool eps_ok = p.eps_pose_norm > S(0) || (p.eps_pos_m > S(0) && p.eps_rot_rad > S(0));
+  return finite(p.tau_s) && p.tau_s > S(0) && finite(p.gamma) && p.gamma >= S(0) && eps_ok &&
+         finite(p.eps_pos_m) && finite(p.eps_rot_rad) && finite(p.eps_pose_norm) && finite(p.nr_factor) &&
+         p.nr_factor >= S(0) && finite(p.margin_m) && p.margin_m >= S(0) && finite(p.damping) &&
+         p.damping > S(0) && finite(p.damping_error_gain) && p.damping_error_gain >= S(0) &&
+         finite(p.max_step_rad) && p.max_step_rad > S(0) && p.max_iterations >= 1 && p.max_restarts >= 0 &&
+         p.stall_window >= 1 && p.stall_window <= kMaxStallWindow && finite(p.stall_ratio) &&
+         p.stall_ratio > S(0) && p.track_iterations >= 1 && finite(p.solve_dt_s) && p.solve_dt_s >= S(0) &&
+         finite(p.psi_clearance) && p.psi_clearance >= S(0);
+}
+
+/// The target: finite, R orthonormal (pose mode), point tasks with valid indices and non-zero
+/// finite directions.
+template <typename S>
+inline bool target_valid(const Target<S>& t, int n_points) noexcept {
+  if (!all_finite(t.X_BT.p)) return false;
+  if (t.mode == TaskMode::pose && !is_rotation(t.X_BT.R, static_cast<S>(kRotationTolerance))) return false;
+  if (t.mode != TaskMode::pose && t.mode != TaskMode::position) return false;
+  if (t.n_tasks < 0 || t.n_tasks > kMaxPointTasks) return false;
+  for (int i = 0; i < t.n_tasks; ++i) {
+    const auto& k = t.tasks[static_cast<std::size_t>(i)];
+    if (k.point < 0 || k.point >= n_points) return false;
+    if (!all_finite(k.direction_B) || !finite(k.target_m)) return false;
+    if (!(k.direction_B.norm() > S(1e-6))) return false;
+  }
+  return true;
+}
+
+/// Every obstacle finite, radii and sizes > 0, poses orthonormal.
+template <typename S, class SceneT>
+inline bool scene_valid(const SceneT& scene) noexcept {
+  const S tol = static_cast<S>(kRotationTolerance);
+  for (int i = 0; i < scene.sphere_count(); ++i) {
+    const auto& o = scene.sphere(i);
+    if (!all_finite(o.p_B) || !all_finite(o.v_B) || !finite(o.radius_m) || !(o.radius_m > S(0))) return false;
+  }
+  for (int i = 0; i < scene.box_count(); ++i) {
+    const auto& o = scene.box(i);
+    if (!all_finite(o.X_BO.p) || !is_rotation(o.X_BO.R, tol) || !all_finite(o.half_extents_m) ||
+        !(o.half_extents_m.minCoeff() > S(0)))
+      return false;
+  }
+  for (int i = 0; i < scene.cylinder_count(); ++i) {
+    const auto& o = scene.cylinder(i);
+    if (!all_finite(o.X_BO.p) || !is_rotation(o.X_BO.R, tol) || !finite(o.radius_m) || !finite(o.half_length_m) ||
+        !(o.radius_m > S(0)) || !(o.half_length_m > S(0)))
+      return false;
+  }
+  return true;
+}
+
+/// A scene type with nothing in it (the obstacle-free overloads).
+struct NoScene {
+  static constexpr int sphere_count() noexcept { return 0; }
+  static constexpr int box_count() noexcept { return 0; }
+  static constexpr int cylinder_count() noexcept { return 0; }
+};
+
+}  // namespace cfik::solver_detail

@@ -1,0 +1,18 @@
+# The hardware-abstraction layer, in dependency order:
+#   cfik_hal             (INTERFACE) the OS-free interfaces: JointBus, CanFrame, CanTransport
+#   cfik_hal_loopback    simulated joint bus (commands become states after one cycle)
+#   cfik_hal_canopen     CiA 301 / CiA 402 as pure functions over integers
+#   cfik_hal_memory_bus  in-process CAN transport for unit tests
+#   cfik_hal_socketcan   Linux SocketCAN transport (the only OS code in hal; Linux only)
+# Consumers link the cfik::hal* aliases.
+add_library(cfik_hal INTERFACE)
+add_library(cfik::hal ALIAS cfik_hal)
+target_include_directories(cfik_hal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_features(cfik_hal INTERFACE cxx_std_17)
+
+add_subdirectory(loopback)
+add_subdirectory(canopen)
+add_subdirectory(memory_bus)
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  add_subdirectory(socketcan)
+endif()

@@ -1,0 +1,5 @@
+add_library(cfik_hal_loopback STATIC loopback_bus.cpp)
+add_library(cfik::hal_loopback ALIAS cfik_hal_loopback)
+target_include_directories(cfik_hal_loopback PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(cfik_hal_loopback PUBLIC cfik_hal)
+cfik_strict_warnings(cfik_hal_loopback)

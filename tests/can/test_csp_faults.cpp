@@ -1,0 +1,381 @@
+// The CSP master against the simulated drives over the in-process memory bus: bring-up, the
+// one-SYNC latency, and every fault of issue 5 (detection, which joint and what, safe hold
+// within one cycle, quick stop where the standard says so, recovery through fault reset).
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "alloc_counter.hpp"
+#include "can_harness.hpp"
+#include "cfik_hal/canopen/cob_id.hpp"
+#include "cfik_hal/canopen/emcy.hpp"
+#include "cfik_hal/canopen/pdo.hpp"
+
+namespace cfik::test {
+namespace {
+
+using hal::JointHealth;
+using hal::Result;
+using drive_sim::FaultEvent;
+using drive_sim::FaultKind;
+
+FaultEvent fault(std::uint8_t node, FaultKind kind, bool on, std::uint32_t arg = 0) {
+  FaultEvent e;
+  e.node = node;
+  e.kind = kind;
+  e.on = on;
+  e.arg = arg;
+  return e;
+}
+
+// Brings the bus up and moves every joint a little so targets are live.
+void bring_up(Harness& h) {
+  ASSERT_TRUE(h.configure_and_activate());
+  ASSERT_TRUE(h.run_until_ok(20)) << "drives never reached operation enabled";
+  h.command_measured();
+  for (int i = 0; i < 3; ++i) ASSERT_EQ(h.step(), Result::ok);
+}
+
+// After a fault is detected in read(), the same cycle's write() must carry no new target.
+void expect_all_holding(const Harness& h) {
+  for (std::size_t j = 0; j < h.n; ++j) EXPECT_TRUE(h.master->diagnostics(j).holding) << "joint " << j;
+}
+
+TEST(CspBringUp, NmtStartThenStateMachineToOperationEnabled) {
+  Harness h;
+  ASSERT_TRUE(h.configure_and_activate());
+  // activate() sent one NMT start per node.
+  hal::CanFrame f;
+  int nmt = 0;
+  while (h.bus.endpoint(2)->receive(&f) == hal::ReceiveStatus::frame) {
+    if (f.id == co::cob::kNmt && f.len == 2 && f.data[0] == 0x01) ++nmt;
+  }
+  EXPECT_EQ(nmt, 3);
+  int cycles = 0;
+  while (h.step() != Result::ok) {
+    ASSERT_LT(++cycles, 20);
+    for (const auto& s : h.states) EXPECT_NE(s.health, JointHealth::drive_fault);
+  }
+  EXPECT_LE(cycles, 8) << "1, 2, 3, 4 need a few SYNCs";
+  for (std::size_t j = 0; j < h.n; ++j) {
+    EXPECT_EQ(h.sim->node(j).state, co::Cia402State::operation_enabled);
+    EXPECT_EQ(h.sim->node(j).nmt, co::NmtState::operational);
+    EXPECT_NEAR(h.states[j].position_rad, 0.1 * static_cast<double>(j + 1), 1e-4) << "mapping of joint " << j;
+  }
+}
+
+TEST(CspBringUp, FollowsCommandsAndWritesRpdosBeforeSync) {
+  Harness h;
+  bring_up(h);
+  for (std::size_t j = 0; j < h.n; ++j) h.commands[j].position_rad = h.states[j].position_rad + 0.01;
+  const auto want = h.commands;
+  ASSERT_EQ(h.step(), Result::ok);
+  // Wire order of a cycle: the RPDOs, then the SYNC (then the drives' TPDOs).
+  std::vector<std::uint32_t> ids;
+  for (const auto& f : h.spied) ids.push_back(f.id);
+  std::size_t sync_at = 0;
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    if (ids[i] == co::cob::kSync) sync_at = i;
+  }
+  for (std::size_t j = 0; j < h.n; ++j) {
+    const std::uint32_t rpdo = co::rpdo_cob_id(1, h.options.joints[j].node_id);
+    bool before = false;
+    for (std::size_t i = 0; i < sync_at; ++i) before = before || ids[i] == rpdo;
+    EXPECT_TRUE(before) << "RPDO of joint " << j << " before the SYNC";
+  }
+  ASSERT_EQ(h.step(), Result::ok);  // lag 0: the position is the target one cycle later
+  for (std::size_t j = 0; j < h.n; ++j) EXPECT_NEAR(h.states[j].position_rad, want[j].position_rad, 1e-4);
+}
+
+// CiA 301 / CANopenNode: a synchronous RPDO received after SYNC n takes effect at SYNC n+1.
+TEST(CspTiming, TargetSentAfterSyncNIsAppliedAtSyncNPlusOne) {
+  Harness h;
+  bring_up(h);
+  hal::MemoryEndpoint* inj = h.bus.endpoint(2);
+  const std::int32_t before = h.sim->node(0).demand_counts;
+  const std::int32_t target = before + 123;
+  hal::CanFrame sync, rpdo;
+  ASSERT_EQ(co::encode_sync(&sync), co::CodecStatus::ok);
+  ASSERT_EQ(co::encode_rpdo(1, h.options.joints[0].node_id, co::CspCommand{0x000F, target}, &rpdo), co::CodecStatus::ok);
+  // SYNC n, then the RPDO: not applied yet.
+  ASSERT_EQ(inj->send(sync), hal::SendStatus::ok);
+  h.sim->poll(h.t_us += 1000);
+  const std::uint64_t n_sync = h.sim->sync_count();
+  ASSERT_EQ(inj->send(rpdo), hal::SendStatus::ok);
+  h.sim->poll(h.t_us += 1000);
+  EXPECT_EQ(h.sim->node(0).demand_counts, before) << "applied before SYNC n+1";
+  EXPECT_EQ(h.sim->node(0).received_target, target);
+  // SYNC n+1: applied.
+  ASSERT_EQ(inj->send(sync), hal::SendStatus::ok);
+  h.sim->poll(h.t_us += 1000);
+  EXPECT_EQ(h.sim->sync_count(), n_sync + 1);
+  EXPECT_EQ(h.sim->node(0).demand_counts, target);
+}
+
+TEST(CspTiming, MasterCommandOfCycleKIsReadBackInCycleKPlusOne) {
+  Harness h;
+  bring_up(h);
+  h.commands[1].position_rad = h.states[1].position_rad - 0.05;
+  const double want = h.commands[1].position_rad;
+  const double old = h.states[1].position_rad;
+  ASSERT_EQ(h.step(), Result::ok);
+  EXPECT_NEAR(h.states[1].position_rad, old, 1e-4) << "read in cycle k sees the state before cycle k's target";
+  ASSERT_EQ(h.step(), Result::ok);
+  EXPECT_NEAR(h.states[1].position_rad, want, 1e-4);
+}
+
+TEST(CspFaults, TpdoTimeoutReportsJointQuickStopsItAndRecovers) {
+  Harness h(3, /*hb*/ 0, /*tpdo timeout*/ 3);
+  bring_up(h);
+  h.sim->apply(fault(11, FaultKind::silent, true));
+  EXPECT_EQ(h.step(), Result::ok) << "the TPDO answering the last SYNC was already on the bus";
+  ASSERT_EQ(h.step(), Result::retry);
+  EXPECT_EQ(h.states[1].health, JointHealth::stale);
+  EXPECT_EQ(h.states[0].health, JointHealth::ok);
+  expect_all_holding(h);  // a stale joint already stops new targets for every joint
+  h.step();
+  const Result r = h.step();
+  EXPECT_EQ(r, Result::error);
+  EXPECT_EQ(h.states[1].health, JointHealth::timeout);
+  EXPECT_EQ(h.states[1].fault_code, 0x8250);
+  expect_all_holding(h);
+  EXPECT_EQ(h.master->diagnostics(1).last_controlword, co::cw::kQuickStopCmd) << "transition 11";
+  EXPECT_GE(h.master->counters().quick_stops_sent, 1u);
+  // The drive comes back: quick stop active -> 12 -> 2 -> 3 -> 4.
+  h.sim->apply(fault(11, FaultKind::silent, false));
+  h.command_measured();
+  ASSERT_TRUE(h.run_until_ok(20));
+  EXPECT_EQ(h.sim->node(1).state, co::Cia402State::operation_enabled);
+}
+
+TEST(CspFaults, HeartbeatTimeoutIsATimeoutWithTheHeartbeatCode) {
+  Harness h(3, /*hb*/ 50000, /*tpdo timeout*/ 1000);
+  bring_up(h);
+  h.sim->apply(fault(12, FaultKind::silent, true));
+  h.step();  // the TPDO answering the last SYNC was already on the bus
+  Result r = Result::ok;
+  for (int i = 0; i < 10 && h.states[2].health != JointHealth::timeout; ++i) {
+    r = h.step();
+    EXPECT_NE(h.states[2].health, JointHealth::ok);
+  }
+  EXPECT_EQ(r, Result::error);
+  EXPECT_EQ(h.states[2].health, JointHealth::timeout);
+  EXPECT_EQ(h.states[2].fault_code, 0x8130);
+  expect_all_holding(h);
+  EXPECT_EQ(h.master->diagnostics(2).last_controlword, co::cw::kQuickStopCmd);
+  h.sim->apply(fault(12, FaultKind::silent, false));
+  ASSERT_TRUE(h.run_until_ok(30));
+}
+
+TEST(CspFaults, EmcyDriveFaultHoldsResetsAndRecoversWhenCleared) {
+  Harness h;
+  bring_up(h);
+  for (std::size_t j = 0; j < h.n; ++j) h.commands[j].position_rad = h.states[j].position_rad + 0.02;
+  h.sim->apply(fault(10, FaultKind::drive_fault, true, 0x2310));
+  ASSERT_EQ(h.step(), Result::error);
+  EXPECT_EQ(h.states[0].health, JointHealth::drive_fault);
+  EXPECT_EQ(h.states[0].fault_code, 0x2310);
+  EXPECT_EQ(h.states[1].health, JointHealth::ok);
+  expect_all_holding(h);
+  const double held1 = h.sim_rad(1);
+  for (int i = 0; i < 10; ++i) {
+    EXPECT_EQ(h.step(), Result::error);
+    EXPECT_EQ(h.states[0].health, JointHealth::drive_fault);
+    EXPECT_NEAR(h.sim_rad(1), held1, 1e-4) << "no joint moves while one is in fault";
+  }
+  EXPECT_GE(h.master->counters().fault_resets_sent, 2u) << "transition 15 is attempted";
+  EXPECT_EQ(h.sim->node(0).state, co::Cia402State::fault) << "a reset does not clear a present fault";
+  h.sim->apply(fault(10, FaultKind::drive_fault, false));
+  h.command_measured();
+  ASSERT_TRUE(h.run_until_ok(20));
+  EXPECT_EQ(h.states[0].fault_code, 0);
+  EXPECT_EQ(h.sim->node(0).state, co::Cia402State::operation_enabled);
+}
+
+TEST(CspFaults, StatuswordNotOperationEnabledHoldsAndRecovers) {
+  Harness h;
+  bring_up(h);
+  h.sim->apply(fault(11, FaultKind::wrong_statusword, true, co::encode_statusword(co::Cia402State::switched_on)));
+  h.step();  // the TPDO answering the last SYNC was already on the bus
+  ASSERT_EQ(h.step(), Result::retry);
+  EXPECT_EQ(h.states[1].health, JointHealth::not_enabled);
+  expect_all_holding(h);
+  EXPECT_EQ(h.master->diagnostics(1).last_controlword, co::cw::kEnableOperationCmd) << "transition 4 requested";
+  h.sim->apply(fault(11, FaultKind::wrong_statusword, false));
+  ASSERT_TRUE(h.run_until_ok(10));
+}
+
+TEST(CspFaults, UndefinedStatuswordIsAProtocolErrorThenATimeout) {
+  Harness h;
+  bring_up(h);
+  h.sim->apply(fault(12, FaultKind::wrong_statusword, true, 0x0001));
+  h.step();  // the TPDO answering the last SYNC was already on the bus
+  ASSERT_EQ(h.step(), Result::retry);
+  EXPECT_EQ(h.states[2].health, JointHealth::protocol_error);
+  expect_all_holding(h);
+  h.step();
+  EXPECT_EQ(h.step(), Result::error);
+  EXPECT_EQ(h.states[2].health, JointHealth::timeout) << "no valid TPDO for tpdo_timeout_cycles";
+  h.sim->apply(fault(12, FaultKind::wrong_statusword, false));
+  h.command_measured();
+  ASSERT_TRUE(h.run_until_ok(20));
+}
+
+TEST(CspFaults, LateTpdosAreStaleThenTimeoutAndRecover) {
+  Harness h;
+  bring_up(h);
+  h.sim->apply(fault(10, FaultKind::late_pdo, true, 5));
+  h.step();  // the TPDO answering the last SYNC was already on the bus
+  EXPECT_EQ(h.step(), Result::retry);
+  EXPECT_EQ(h.states[0].health, JointHealth::stale);
+  h.step();
+  EXPECT_EQ(h.step(), Result::error);
+  EXPECT_EQ(h.states[0].health, JointHealth::timeout);
+  h.sim->apply(fault(10, FaultKind::late_pdo, false));
+  h.command_measured();
+  ASSERT_TRUE(h.run_until_ok(30));
+}
+
+TEST(CspFaults, BusOffIsABusErrorOnEveryJointAndClearsWithTraffic) {
+  Harness h;
+  bring_up(h);
+  h.bus.inject_error_frame(hal::can_error::kBusOff);
+  ASSERT_EQ(h.step(), Result::error);
+  for (const auto& s : h.states) {
+    EXPECT_EQ(s.health, JointHealth::bus_error);
+    EXPECT_EQ(s.fault_code, hal::can_error::kBusOff);
+  }
+  expect_all_holding(h);
+  h.command_measured();
+  ASSERT_TRUE(h.run_until_ok(5));
+}
+
+TEST(CspFaults, ErrorPassiveIsABusErrorButArbitrationLossIsNot) {
+  Harness h;
+  bring_up(h);
+  h.bus.inject_error_frame(hal::can_error::kLostArbitration);
+  EXPECT_EQ(h.step(), Result::ok);
+  EXPECT_EQ(h.master->counters().error_frames, 1u);
+  h.bus.inject_error_frame(hal::can_error::kController, hal::can_error::kCtrlTxPassive);
+  EXPECT_EQ(h.step(), Result::error);
+  EXPECT_EQ(h.states[0].health, JointHealth::bus_error);
+  h.command_measured();
+  ASSERT_TRUE(h.run_until_ok(5));
+}
+
+TEST(CspFaults, TransportFailureIsABusError) {
+  Harness h;
+  bring_up(h);
+  h.bus.endpoint(0)->set_failed(true);
+  EXPECT_EQ(h.step(), Result::error);
+  EXPECT_EQ(h.states[0].health, JointHealth::bus_error);
+  h.bus.endpoint(0)->set_failed(false);
+  h.command_measured();
+  ASSERT_TRUE(h.run_until_ok(10));
+}
+
+TEST(CspFaults, MalformedFramesAreProtocolErrorsAndNeverMoveAJoint) {
+  Harness h;
+  bring_up(h);
+  const double q0 = h.states[0].position_rad;
+  hal::CanFrame bad;
+  bad.id = co::tpdo_cob_id(1, 10);
+  bad.len = 4;  // a TPDO must be 6 bytes
+  bad.data[0] = 0x27;
+  ASSERT_EQ(h.bus.endpoint(2)->send(bad), hal::SendStatus::ok);
+  h.commands[0].position_rad = q0 + 0.5;  // the loop would like to move ...
+  EXPECT_EQ(h.step(), Result::retry);
+  EXPECT_EQ(h.states[0].health, JointHealth::protocol_error);
+  expect_all_holding(h);  // ... but nothing new is sent this cycle
+  EXPECT_NEAR(h.states[0].position_rad, q0, 1e-4);
+  EXPECT_GE(h.master->counters().malformed_frames, 1u);
+}
+
+TEST(CspFaults, UnexpectedFramesForOurNodesAreProtocolErrorsOthersAreIgnored) {
+  Harness h;
+  bring_up(h);
+  // Someone else commands our drive (an RPDO with our node's id).
+  hal::CanFrame f;
+  ASSERT_EQ(co::encode_rpdo(1, 11, co::CspCommand{0x000F, 0}, &f), co::CodecStatus::ok);
+  ASSERT_EQ(h.bus.endpoint(2)->send(f), hal::SendStatus::ok);
+  h.command_measured();
+  h.t_us += Harness::kPeriodUs;
+  EXPECT_EQ(h.master->read(h.t_us, h.states.data(), h.n), Result::retry);
+  EXPECT_EQ(h.states[1].health, JointHealth::protocol_error);
+  (void)h.master->write(h.t_us, h.commands.data(), h.n);
+  h.sim->poll(h.t_us);
+  // A TPDO of a node that is not ours: ignored, counted.
+  ASSERT_EQ(co::encode_tpdo(1, 99, co::CspFeedback{0x0027, 5}, &f), co::CodecStatus::ok);
+  ASSERT_EQ(h.bus.endpoint(2)->send(f), hal::SendStatus::ok);
+  h.command_measured();
+  EXPECT_EQ(h.step(), Result::ok);
+  EXPECT_GE(h.master->counters().unexpected_frames, 2u);
+}
+
+TEST(CspFaults, GarbageFromTheDrivesNeverCrashesAndNeverMovesAJoint) {
+  Harness h;
+  bring_up(h);
+  h.sim->apply(fault(0, FaultKind::garbage, true, 20));
+  std::vector<double> held(h.n);
+  for (std::size_t j = 0; j < h.n; ++j) held[j] = h.sim_rad(j);
+  int protocol_errors = 0;
+  for (int i = 0; i < 200; ++i) {
+    for (std::size_t j = 0; j < h.n; ++j) h.commands[j].position_rad = held[j] + 0.001 * i;  // wants to move
+    const Result r = h.step();
+    for (const auto& s : h.states) {
+      if (s.health == JointHealth::protocol_error) ++protocol_errors;
+      EXPECT_TRUE(std::isfinite(s.position_rad));
+    }
+    if (r != Result::ok) {
+      expect_all_holding(h);
+    }
+  }
+  EXPECT_GT(protocol_errors, 0);
+  EXPECT_GT(h.master->counters().malformed_frames, 0u);
+  // Garbage every cycle: every cycle holds, so no joint moved.
+  for (std::size_t j = 0; j < h.n; ++j) EXPECT_NEAR(h.sim_rad(j), held[j], 1e-3) << "joint " << j;
+  h.sim->apply(fault(0, FaultKind::garbage, false));
+  h.command_measured();
+  ASSERT_TRUE(h.run_until_ok(10));
+}
+
+TEST(CspFaults, RandomFramesInjectedNeverChangeTheTargets) {
+  Harness h;
+  bring_up(h);
+  h.command_measured();
+  std::vector<std::int32_t> targets(h.n);
+  h.step();
+  for (std::size_t j = 0; j < h.n; ++j) targets[j] = h.master->diagnostics(j).last_target;
+  std::mt19937 rng(7);
+  for (int i = 0; i < 2000; ++i) {
+    hal::CanFrame f;
+    f.id = rng() & 0x7FF;
+    if (f.id == co::cob::kNmt || f.id == co::cob::kSync) continue;  // would address the drives
+    if (co::classify_cob_id(f.id).kind == co::CobKind::rpdo) continue;
+    f.len = static_cast<std::uint8_t>(rng() % 9);
+    for (auto& b : f.data) b = static_cast<std::uint8_t>(rng());
+    // A well-formed TPDO of our own node is not garbage; keep its statusword undefined.
+    if (co::classify_cob_id(f.id).kind == co::CobKind::tpdo && f.len == 6) f.data[0] = 0x01, f.data[1] = 0;
+    ASSERT_EQ(h.bus.endpoint(2)->send(f), hal::SendStatus::ok);
+    if (i % 10 == 9) {
+      h.step();
+      for (std::size_t j = 0; j < h.n; ++j) EXPECT_EQ(h.master->diagnostics(j).last_target, targets[j]);
+    }
+  }
+}
+
+TEST(CspRealTime, ReadAndWriteDoNotAllocate) {
+  Harness h;
+  bring_up(h);
+  h.command_measured();
+  const std::size_t allocs = allocations_during([&] {
+    for (int i = 0; i < 100; ++i) {
+      (void)h.master->read(h.t_us += Harness::kPeriodUs, h.states.data(), h.n);
+      (void)h.master->write(h.t_us, h.commands.data(), h.n);
+    }
+  });
+  EXPECT_EQ(allocs, 0u);
+}
+
+}  // namespace
+}  // namespace cfik::test

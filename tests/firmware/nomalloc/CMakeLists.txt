@@ -1,0 +1,10 @@
+# The no-heap proof of the solver: hooks on every allocation entry point plus Eigen's runtime
+# guard around thousands of solve/track calls on full scenes. Single-threaded.
+cfik_add_gtest(cfik_test_nomalloc
+  SOURCES nomalloc_test.cpp alloc_hooks.cpp
+  LIBS cfik_firmware
+  LABELS nomalloc
+  TIMEOUT 120)
+target_compile_definitions(cfik_test_nomalloc PRIVATE EIGEN_RUNTIME_NO_MALLOC)
+# The counting hooks must see the allocations the compiler could otherwise fold away.
+target_compile_options(cfik_test_nomalloc PRIVATE -fno-builtin-malloc -fno-builtin-free)

@@ -1,0 +1,306 @@
+// No heap: thousands of Solver::solve and Solver::track calls on full scenes allocate nothing.
+// Every global operator new/delete overload and (plain glibc builds) the malloc family are
+// hooked by alloc_hooks.cpp; Eigen's runtime guard (EIGEN_RUNTIME_NO_MALLOC, a compile
+// definition of this target) is switched off while counting, and eigen_assert is redirected
+// below so a trip of the guard is counted in release builds too (where eigen_assert would
+// otherwise compile to nothing). Positive controls prove each hook sees an allocation.
+// Single-threaded by design (the counters and Eigen's guard are process-wide).
+//
+// AddressSanitizer builds (debug preset): ASan replaces malloc, so alloc_hooks.cpp does not;
+// there this test relies on the operator new hooks and Eigen's guard, plus ASan's own
+// allocator hook where the runtime provides it (the malloc control is skipped otherwise).
+#include <cstdio>
+namespace cfik_test {
+inline unsigned long g_eigen_guard_trips = 0;
+inline const char* g_eigen_first = nullptr;
+inline void eigen_assert_failed(const char* what) noexcept {
+  if (g_eigen_guard_trips++ == 0) g_eigen_first = what;
+}
+}  // namespace cfik_test
+#define eigen_assert(x) ((x) ? static_cast<void>(0) : ::cfik_test::eigen_assert_failed(#x))
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "alloc_hooks.hpp"
+#include "cfik/model/baxter_right.hpp"
+#include "cfik/model/human.hpp"
+#include "cfik/model/iiwa7.hpp"
+#include "cfik/scene.hpp"
+#include "cfik/solver/solver.hpp"
+
+#ifndef EIGEN_RUNTIME_NO_MALLOC
+#error "EIGEN_RUNTIME_NO_MALLOC must be defined for every TU of this test (CMake compile definition)"
+#endif
+
+namespace {
+
+/// While alive: the hooks count, Eigen's guard forbids heap use.
+class Armed {
+ public:
+  Armed() noexcept {
+    cfik_test::g_eigen_guard_trips = 0;
+    cfik_test::g_eigen_first = nullptr;
+    Eigen::internal::set_is_malloc_allowed(false);
+    cfik_test::arm_counting();
+  }
+  /// Ends the counted region (idempotent).
+  void stop() noexcept {
+    if (!done_) {
+      counts_ = cfik_test::disarm_counting();
+      Eigen::internal::set_is_malloc_allowed(true);
+      done_ = true;
+    }
+  }
+  ~Armed() { stop(); }
+  const cfik_test::AllocCounts& counts() {
+    stop();
+    return counts_;
+  }
+
+ private:
+  bool done_ = false;
+  cfik_test::AllocCounts counts_{};
+};
+
+#define EXPECT_NO_HEAP(armed)                                                                \
+  do {                                                                                       \
+    const auto c_ = (armed).counts();                                                        \
+    EXPECT_EQ(c_.news, 0u) << "operator new calls";                                          \
+    EXPECT_EQ(c_.mallocs, 0u) << "malloc-family calls";                                      \
+    EXPECT_EQ(c_.frees, 0u) << "free / delete calls";                                        \
+    EXPECT_EQ(cfik_test::g_eigen_guard_trips, 0u)                                            \
+        << (cfik_test::g_eigen_first ? cfik_test::g_eigen_first : "eigen_assert failures"); \
+  } while (0)
+
+// A tiny deterministic generator (the test must not allocate, <random> engines do not either,
+// but this keeps the scenes identical across standard libraries).
+struct Lcg {
+  std::uint64_t s;
+  double u01() noexcept {
+    s = s * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(s >> 11) * 0x1.0p-53;
+  }
+  double uniform(double lo, double hi) noexcept { return lo + (hi - lo) * u01(); }
+};
+
+// Release: thousands of calls (2,400 per human scene). Debug (ASan, -O0, about 30x slower):
+// a few dozen, so the binary stays under 20 s; the allocation-relevant code paths are the same.
+#ifdef NDEBUG
+constexpr int kHumanSolves = 400, kHumanTracks = 2000, kFullSolves = 20, kFullTracks = 200;
+constexpr int kFullRestarts = 1, kFullIterations = 10, kFullTrackIterations = 8;
+constexpr int kHumanRestarts = 4, kHumanIterations = 40;
+#else
+constexpr int kHumanSolves = 2, kHumanTracks = 20, kFullSolves = 1, kFullTracks = 3;
+constexpr int kFullRestarts = 0, kFullIterations = 3, kFullTrackIterations = 2;
+constexpr int kHumanRestarts = 1, kHumanIterations = 15;
+#endif
+
+template <typename S>
+cfik::Mat3<S> rot_z(double a) {
+  cfik::Mat3<S> R;
+  R << S(std::cos(a)), S(-std::sin(a)), S(0), S(std::sin(a)), S(std::cos(a)), S(0), S(0), S(0), S(1);
+  return R;
+}
+
+/// Every capacity full: 128 moving spheres, 16 boxes, 16 cylinders on a ring around the arm's
+/// base (0.7-1.8 m out: some inside the reach, most in the neighbour region, so collision-free,
+/// evading and hold paths all run).
+template <typename S, class SceneT>
+void fill_full(SceneT& scene, std::uint64_t seed) {
+  Lcg g{seed};
+  while (scene.sphere_count() < SceneT::kMaxSpheres) {
+    cfik::SphereObstacle<S> o;
+    const double a = g.uniform(-M_PI, M_PI), rho = g.uniform(0.7, 1.5);
+    o.p_B = cfik::Vec3<S>(S(rho * std::cos(a)), S(rho * std::sin(a)), S(g.uniform(-0.6, 1.2)));
+    o.radius_m = S(g.uniform(0.02, 0.08));
+    o.v_B = cfik::Vec3<S>(S(g.uniform(-0.5, 0.5)), S(g.uniform(-0.5, 0.5)), S(g.uniform(-0.2, 0.2)));
+    ASSERT_EQ(scene.add_sphere(o), cfik::AddResult::ok);
+  }
+  while (scene.box_count() < SceneT::kMaxBoxes) {
+    cfik::BoxObstacle<S> b;
+    b.X_BO.R = rot_z<S>(g.uniform(-3, 3));
+    const double a = g.uniform(-M_PI, M_PI), rho = g.uniform(1.0, 1.8);
+    b.X_BO.p = cfik::Vec3<S>(S(rho * std::cos(a)), S(rho * std::sin(a)), S(g.uniform(-0.5, 0.5)));
+    b.half_extents_m = cfik::Vec3<S>(S(g.uniform(0.05, 0.3)), S(g.uniform(0.05, 0.3)), S(g.uniform(0.02, 0.2)));
+    ASSERT_EQ(scene.add_box(b), cfik::AddResult::ok);
+  }
+  while (scene.cylinder_count() < SceneT::kMaxCylinders) {
+    cfik::CylinderObstacle<S> c;
+    c.X_BO.R = rot_z<S>(g.uniform(-3, 3));
+    const double a = g.uniform(-M_PI, M_PI), rho = g.uniform(1.0, 1.8);
+    c.X_BO.p = cfik::Vec3<S>(S(rho * std::cos(a)), S(rho * std::sin(a)), S(g.uniform(-0.5, 0.5)));
+    c.radius_m = S(g.uniform(0.02, 0.15));
+    c.half_length_m = S(g.uniform(0.05, 0.5));
+    ASSERT_EQ(scene.add_cylinder(c), cfik::AddResult::ok);
+  }
+}
+
+/// The detailed 38-sphere person at planar pose (x, y, theta), walking with velocity v.
+template <typename S, class SceneT>
+void place_human(SceneT& scene, double x, double y, double theta, const cfik::Vec3<S>& v, double floor_z) {
+  namespace h = cfik::model::human::spheres_detailed;
+  const double c = std::cos(theta), s = std::sin(theta);
+  for (int i = 0; i < h::kSpheres; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    cfik::SphereObstacle<S> o;
+    o.p_B = cfik::Vec3<S>(S(x + c * h::kCentre[u][0] - s * h::kCentre[u][1]),
+                          S(y + s * h::kCentre[u][0] + c * h::kCentre[u][1]), S(floor_z + h::kCentre[u][2]));
+    o.radius_m = S(h::kRadius[u]);
+    o.v_B = v;
+    if (i < scene.sphere_count()) {
+      scene.set_sphere(i, o);
+    } else {
+      scene.add_sphere(o);
+    }
+  }
+}
+
+/// Runs n_solve solve() and n_track track() calls (plus invalid inputs) on `scene`, with
+/// moving targets and, for `move_human`, the person walking past; all inside one armed region.
+/// The budgets are small on purpose: the heap property does not depend on them, and a full
+/// scene (about 3,700 sphere pairs per evaluation) makes every iteration expensive.
+template <class Chain, class Set, typename S, class SceneT>
+void exercise(SceneT& scene, int n_solve, int n_track, bool move_human, double floor_z, int restarts = 4,
+              int iterations = 40, int track_iterations = 8) {
+  using Solver = cfik::Solver<Chain, Set, S>;
+  using Q = typename Solver::JointVector;
+  cfik::SolverParams<S> p;
+  p.max_restarts = restarts;
+  p.max_iterations = iterations;
+  p.track_iterations = track_iterations;
+  p.solve_dt_s = S(0.01);
+  Q q_mid, q, q_out;
+  for (int j = 0; j < Chain::kDof; ++j) {
+    const auto u = static_cast<std::size_t>(j);
+    q_mid[j] = S(0.5 * (Chain::kQMin[u] + Chain::kQMax[u]));
+  }
+  // Targets: FK of configurations near the middle of the limits (reachable), computed before
+  // arming so the counted region holds only solver calls and scene updates.
+  constexpr int kTargets = 64;
+  std::vector<cfik::Target<S>> targets(kTargets);
+  Lcg g{42};
+  for (auto& t : targets) {
+    typename Chain::template Frames<S> f;
+    Q qt;
+    for (int j = 0; j < Chain::kDof; ++j) {
+      const auto u = static_cast<std::size_t>(j);
+      qt[j] = S(g.uniform(Chain::kQMin[u], Chain::kQMax[u]));
+    }
+    Chain::link_frames(qt, f);
+    t.X_BT.R = f.R_BE;
+    t.X_BT.p = f.p_BE;
+  }
+  cfik::Target<S> bad = targets[0];
+  bad.X_BT.p.x() = std::numeric_limits<S>::quiet_NaN();
+
+  Solver solver(p);
+  int statuses[8] = {};
+  Armed armed;
+  q = q_mid;
+  for (int k = 0; k < n_solve; ++k) {
+    const auto r = solver.solve(targets[static_cast<std::size_t>(k % kTargets)], k % 2 ? q : q_mid, scene, q_out);
+    ++statuses[static_cast<int>(r.status)];
+    if (r.status == cfik::Status::converged) q = q_out;
+  }
+  solver.solve(bad, q_mid, scene, q_out);                 // invalid input paths
+  solver.solve(targets[0], q_mid, q_out);                 // the scene-free overload
+  q = q_mid;
+  for (int k = 0; k < n_track; ++k) {
+    if (move_human) {
+      place_human<S>(scene, 0.9, -1.5 + 0.002 * (k % 1500), M_PI / 2, cfik::Vec3<S>(S(0), S(1), S(0)), floor_z);
+    }
+    const auto r = solver.track(targets[static_cast<std::size_t>((k / 50) % kTargets)], q, scene, S(0.002), q_out);
+    ++statuses[static_cast<int>(r.status)];
+    q = q_out;
+  }
+  solver.track(targets[0], q, scene, S(-1), q_out);  // dt <= 0
+  solver.track(bad, q, scene, S(0.002), q_out);
+  solver.track(targets[0], q, S(0.002), q_out);      // the scene-free overload
+  EXPECT_NO_HEAP(armed);
+  int total = 0;
+  for (int s : statuses) total += s;
+  EXPECT_EQ(total, n_solve + n_track);
+  std::printf("[ info     ] %s/%s: statuses converged %d, off_target %d, evading %d, hold %d, invalid %d\n",
+              Chain::kName, Set::kName, statuses[0], statuses[1], statuses[2], statuses[3], statuses[4]);
+}
+
+}  // namespace
+
+TEST(NoMalloc, PositiveControlOperatorNewIsCounted) {
+  Armed armed;
+  std::vector<int> v;
+  v.push_back(1);
+  cfik_test::escape(v.data());
+  EXPECT_GT(armed.counts().news, 0u) << "the operator new hook does not see allocations";
+}
+
+TEST(NoMalloc, PositiveControlMallocIsCounted) {
+  if (!cfik_test::malloc_hook_active()) GTEST_SKIP() << "no malloc hook in this (sanitizer) build";
+  Armed armed;
+  void* p = std::malloc(64);
+  cfik_test::escape(p);
+  std::free(p);
+  EXPECT_GT(armed.counts().mallocs, 0u) << "the malloc hook does not see allocations";
+}
+
+TEST(NoMalloc, PositiveControlEigenGuardTrips) {
+  Armed armed;
+  Eigen::MatrixXd m(16, 16);  // a dynamic-size matrix allocates
+  m.setZero();
+  cfik_test::escape(m.data());
+  armed.stop();
+  EXPECT_GT(cfik_test::g_eigen_guard_trips, 0u) << "Eigen's runtime no-malloc guard is not active";
+  EXPECT_GT(armed.counts().news + armed.counts().mallocs, 0u);
+}
+
+TEST(NoMalloc, BaxterDenseFullScene) {
+  using namespace cfik::model::baxter_right;
+  static cfik::Scene<double> scene;  // ~20 kB: static, not on the test's stack
+  scene.clear();
+  fill_full<double>(scene, 1);
+  {
+    Armed armed;  // refused adds beyond capacity allocate nothing either
+    cfik::SphereObstacle<double> o;
+    o.radius_m = 0.1;
+    EXPECT_EQ(scene.add_sphere(o), cfik::AddResult::capacity_exceeded);
+    EXPECT_NO_HEAP(armed);
+  }
+  exercise<Chain, spheres_dense::Set, double>(scene, kFullSolves, kFullTracks, false, -0.93, kFullRestarts, kFullIterations, kFullTrackIterations);
+}
+
+TEST(NoMalloc, BaxterDenseHuman38) {
+  using namespace cfik::model::baxter_right;
+  static cfik::Scene<double> scene;
+  scene.clear();
+  place_human<double>(scene, 0.9, -1.5, M_PI / 2, cfik::Vec3<double>(0, 1, 0), -0.93);
+  exercise<Chain, spheres_dense::Set, double>(scene, kHumanSolves, kHumanTracks, true, -0.93, kHumanRestarts, kHumanIterations);
+}
+
+TEST(NoMalloc, Iiwa7FullScene) {
+  using namespace cfik::model::iiwa7;
+  static cfik::Scene<double> scene;
+  scene.clear();
+  fill_full<double>(scene, 2);
+  exercise<Chain, spheres_dense::Set, double>(scene, kFullSolves, kFullTracks, false, -0.9, kFullRestarts, kFullIterations, kFullTrackIterations);
+}
+
+TEST(NoMalloc, Iiwa7Human38) {
+  using namespace cfik::model::iiwa7;
+  static cfik::Scene<double> scene;
+  scene.clear();
+  place_human<double>(scene, 0.9, -1.5, M_PI / 2, cfik::Vec3<double>(0, 1, 0), 0.0);
+  exercise<Chain, spheres_compact::Set, double>(scene, kHumanSolves, kHumanTracks, true, 0.0, kHumanRestarts, kHumanIterations);
+}
+
+TEST(NoMalloc, Iiwa7FloatFullScene) {
+  using namespace cfik::model::iiwa7;
+  static cfik::Scene<float> scene;
+  scene.clear();
+  fill_full<float>(scene, 3);
+  exercise<Chain, spheres_compact::Set, float>(scene, kFullSolves, kFullTracks, false, 0.0, kFullRestarts, kFullIterations, kFullTrackIterations);
+}

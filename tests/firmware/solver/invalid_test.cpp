@@ -1,0 +1,205 @@
+// Every invalid input of solve and track: its status (invalid_input) and safe outputs (the input
+// configuration clamped into the limits, non-finite entries replaced by the middle of the range).
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "cfik/scene.hpp"
+#include "solver_testing.hpp"
+
+namespace {
+
+using namespace cfik_test;
+
+/// A scene type the solver accepts (it only needs the accessors), able to hold invalid entries
+/// that cfik::Scene refuses.
+template <typename S>
+struct RawScene {
+  std::array<cfik::SphereObstacle<S>, 2> spheres{};
+  std::array<cfik::BoxObstacle<S>, 1> boxes{};
+  std::array<cfik::CylinderObstacle<S>, 1> cylinders{};
+  int ns = 0, nb = 0, nc = 0;
+  int sphere_count() const { return ns; }
+  int box_count() const { return nb; }
+  int cylinder_count() const { return nc; }
+  const cfik::SphereObstacle<S>& sphere(int i) const { return spheres[std::size_t(i)]; }
+  const cfik::BoxObstacle<S>& box(int i) const { return boxes[std::size_t(i)]; }
+  const cfik::CylinderObstacle<S>& cylinder(int i) const { return cylinders[std::size_t(i)]; }
+};
+
+template <class Arm>
+class Invalid : public ::testing::Test {};
+using Arms = ::testing::Types<BaxterD, BaxterF, IiwaD, IiwaF>;
+TYPED_TEST_SUITE(Invalid, Arms);
+
+template <class Arm>
+struct Fixture {
+  using S = typename Arm::S;
+  using Chain = typename Arm::Chain;
+  using Sv = cfik::Solver<Chain, typename Arm::Spheres, S>;
+  using Q = typename Sv::JointVector;
+  Sv solver;
+  Q q;
+  cfik::Target<S> target;
+  Fixture() {
+    cfik::Rng rng(1);
+    q = random_q<Arm>(rng, 0.1);
+    target = target_of<Arm>(random_q<Arm>(rng, 0.1));
+  }
+  // Both entry points, with and without a scene: invalid_input and q_out == expected.
+  template <class SceneT>
+  void expect_invalid(const cfik::Target<S>& t, const Q& q_in, const SceneT* scene, S dt, const Q& expected,
+                      bool solve_too = true) {
+    Q out;
+    if (solve_too) {
+      out.setConstant(S(7));
+      const auto r = scene ? solver.solve(t, q_in, *scene, out) : solver.solve(t, q_in, out);
+      EXPECT_EQ(r.status, cfik::Status::invalid_input);
+      EXPECT_EQ(out, expected);
+      EXPECT_TRUE(inside_limits(out, Chain::kQMin, Chain::kQMax));
+    }
+    out.setConstant(S(7));
+    const auto r2 = scene ? solver.track(t, q_in, *scene, dt, out) : solver.track(t, q_in, dt, out);
+    EXPECT_EQ(r2.status, cfik::Status::invalid_input);
+    EXPECT_EQ(out, expected);
+    EXPECT_TRUE(inside_limits(out, Chain::kQMin, Chain::kQMax));
+  }
+};
+
+TYPED_TEST(Invalid, NonFiniteTarget) {
+  Fixture<TypeParam> f;
+  using S = typename TypeParam::S;
+  for (const S bad : {std::numeric_limits<S>::quiet_NaN(), std::numeric_limits<S>::infinity()}) {
+    auto t = f.target;
+    t.X_BT.p.y() = bad;
+    f.expect_invalid(t, f.q, static_cast<const RawScene<S>*>(nullptr), S(0.01), f.q);
+    t = f.target;
+    t.X_BT.R(1, 2) = bad;
+    f.expect_invalid(t, f.q, static_cast<const RawScene<S>*>(nullptr), S(0.01), f.q);
+  }
+}
+
+TYPED_TEST(Invalid, RotationNotOrthonormal) {
+  Fixture<TypeParam> f;
+  using S = typename TypeParam::S;
+  auto t = f.target;
+  t.X_BT.R *= S(1.001);  // scaled
+  f.expect_invalid(t, f.q, static_cast<const RawScene<S>*>(nullptr), S(0.01), f.q);
+  t = f.target;
+  t.X_BT.R.col(0) *= S(-1);  // a reflection (det -1)
+  f.expect_invalid(t, f.q, static_cast<const RawScene<S>*>(nullptr), S(0.01), f.q);
+  t = f.target;
+  t.X_BT.R(0, 1) += S(1e-4);  // beyond the 1e-6 tolerance
+  f.expect_invalid(t, f.q, static_cast<const RawScene<S>*>(nullptr), S(0.01), f.q);
+}
+
+TYPED_TEST(Invalid, BadPointTasks) {
+  Fixture<TypeParam> f;
+  using S = typename TypeParam::S;
+  auto t = f.target;
+  t.n_tasks = cfik::kMaxPointTasks + 1;
+  f.expect_invalid(t, f.q, static_cast<const RawScene<S>*>(nullptr), S(0.01), f.q);
+  t.n_tasks = -1;
+  f.expect_invalid(t, f.q, static_cast<const RawScene<S>*>(nullptr), S(0.01), f.q);
+  t.n_tasks = 1;
+  t.tasks[0].point = TypeParam::Chain::kPoints;  // no such point
+  f.expect_invalid(t, f.q, static_cast<const RawScene<S>*>(nullptr), S(0.01), f.q);
+  t.tasks[0].point = 0;
+  t.tasks[0].direction_B.setZero();
+  f.expect_invalid(t, f.q, static_cast<const RawScene<S>*>(nullptr), S(0.01), f.q);
+  t.tasks[0].direction_B = cfik::Vec3<S>::UnitY();
+  t.tasks[0].target_m = std::numeric_limits<S>::quiet_NaN();
+  f.expect_invalid(t, f.q, static_cast<const RawScene<S>*>(nullptr), S(0.01), f.q);
+}
+
+TYPED_TEST(Invalid, ConfigurationOutsideTheLimitsOrNotFinite) {
+  Fixture<TypeParam> f;
+  using S = typename TypeParam::S;
+  using Chain = typename TypeParam::Chain;
+  auto q = f.q;
+  q[2] = static_cast<S>(Chain::kQMax[2] + 1e-3);
+  auto expected = q;
+  expected[2] = cfik::solver_detail::limit_in<S>(Chain::kQMax[2], false);
+  f.expect_invalid(f.target, q, static_cast<const RawScene<S>*>(nullptr), S(0.01), expected);
+  q = f.q;
+  q[0] = std::numeric_limits<S>::quiet_NaN();
+  expected = f.q;
+  expected[0] = static_cast<S>(0.5 * (static_cast<double>(cfik::solver_detail::limit_in<S>(Chain::kQMin[0], true)) +
+                                      static_cast<double>(cfik::solver_detail::limit_in<S>(Chain::kQMax[0], false))));
+  Eigen::Matrix<S, Chain::kDof, 1> safe;
+  cfik::solver_detail::make_safe<S, Chain::kDof>(q, Chain::kQMin, Chain::kQMax, safe);
+  f.expect_invalid(f.target, q, static_cast<const RawScene<S>*>(nullptr), S(0.01), safe);
+  EXPECT_NEAR(static_cast<double>(safe[0]), 0.5 * (Chain::kQMin[0] + Chain::kQMax[0]), 1e-6);
+  // Within the tolerance (1e-9 rad, or 2 ulps in float) the configuration is accepted (clamped).
+  q = f.q;
+  q[3] = static_cast<S>(Chain::kQMin[3]);
+  typename Fixture<TypeParam>::Q out;
+  EXPECT_NE(f.solver.track(f.target, q, S(0.01), out).status, cfik::Status::invalid_input);
+}
+
+TYPED_TEST(Invalid, BadControlPeriod) {
+  Fixture<TypeParam> f;
+  using S = typename TypeParam::S;
+  for (const S dt : {S(0), S(-0.01), std::numeric_limits<S>::quiet_NaN(), std::numeric_limits<S>::infinity()}) {
+    f.expect_invalid(f.target, f.q, static_cast<const RawScene<S>*>(nullptr), dt, f.q, false);
+  }
+}
+
+TYPED_TEST(Invalid, BadSceneEntries) {
+  Fixture<TypeParam> f;
+  using S = typename TypeParam::S;
+  const S nan = std::numeric_limits<S>::quiet_NaN();
+  RawScene<S> ok;
+  ok.ns = 1;
+  ok.spheres[0].p_B = cfik::Vec3<S>(S(2), S(2), S(2));
+  ok.spheres[0].radius_m = S(0.1);
+  {
+    typename Fixture<TypeParam>::Q out;
+    EXPECT_NE(f.solver.track(f.target, f.q, ok, S(0.01), out).status, cfik::Status::invalid_input);
+  }
+  auto s = ok;
+  s.spheres[0].p_B.x() = nan;
+  f.expect_invalid(f.target, f.q, &s, S(0.01), f.q);
+  s = ok;
+  s.spheres[0].v_B.z() = std::numeric_limits<S>::infinity();
+  f.expect_invalid(f.target, f.q, &s, S(0.01), f.q);
+  s = ok;
+  s.spheres[0].radius_m = S(0);
+  f.expect_invalid(f.target, f.q, &s, S(0.01), f.q);
+  s = ok;
+  s.spheres[0].radius_m = S(-0.1);
+  f.expect_invalid(f.target, f.q, &s, S(0.01), f.q);
+  s = ok;
+  s.nb = 1;
+  s.boxes[0].X_BO.p = cfik::Vec3<S>(S(2), S(0), S(0));
+  s.boxes[0].half_extents_m = cfik::Vec3<S>(S(0.1), S(0), S(0.1));  // zero extent
+  f.expect_invalid(f.target, f.q, &s, S(0.01), f.q);
+  s.boxes[0].half_extents_m = cfik::Vec3<S>(S(0.1), S(0.1), S(0.1));
+  s.boxes[0].X_BO.R(0, 0) = S(2);  // not a rotation
+  f.expect_invalid(f.target, f.q, &s, S(0.01), f.q);
+  s = ok;
+  s.nc = 1;
+  s.cylinders[0].X_BO.p = cfik::Vec3<S>(S(2), S(0), S(0));
+  s.cylinders[0].radius_m = S(0.1);
+  s.cylinders[0].half_length_m = nan;
+  f.expect_invalid(f.target, f.q, &s, S(0.01), f.q);
+}
+
+TYPED_TEST(Invalid, BadParameters) {
+  using S = typename TypeParam::S;
+  Fixture<TypeParam> f;
+  cfik::SolverParams<S> p;
+  p.tau_s = S(0);
+  f.solver.set_params(p);
+  f.expect_invalid(f.target, f.q, static_cast<const RawScene<S>*>(nullptr), S(0.01), f.q);
+  p = cfik::SolverParams<S>{};
+  p.damping = S(0);
+  f.solver.set_params(p);
+  f.expect_invalid(f.target, f.q, static_cast<const RawScene<S>*>(nullptr), S(0.01), f.q);
+  p = cfik::SolverParams<S>{};
+  p.max_iterations = 0;
+  f.solver.set_params(p);
+  f.expect_invalid(f.target, f.q, static_cast<const RawScene<S>*>(nullptr), S(0.01), f.q);
+}
+
+}  // namespace

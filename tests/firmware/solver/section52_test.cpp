@@ -1,0 +1,115 @@
+// The paper's Section 5.2 example on Baxter's right arm: three prioritised tasks (end-effector
+// position, wrist y, elbow x) tracked at 100 Hz with a moving obstacle; the task-error Lyapunov
+// function V = e^T e / 2 decreases to the tolerance with no predicted collision.
+//
+// Frame: the paper's numbers are read in the right arm's frame 0 (the S0 frame), the most
+// plausible reading (../shared/facts/robots.md 1.7: in the torso frame the EE target lies inside
+// the head's collision spheres). They are transformed here into the solver's base frame B (the
+// torso) with X_B0 = baxter_right::kX_B0: points p_B = R_B0 p_0 + t_B0, velocities R_B0 v_0, and a
+// frame-0 coordinate task u_0 . p_0 = s becomes (R_B0 u_0) . p_B = s + (R_B0 u_0) . t_B0.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "cfik/scene.hpp"
+#include "solver_testing.hpp"
+
+namespace {
+
+using namespace cfik_test;
+
+template <class Arm>
+class Section52 : public ::testing::Test {};
+using BaxterArms = ::testing::Types<BaxterD, BaxterF>;
+TYPED_TEST_SUITE(Section52, BaxterArms);
+
+TYPED_TEST(Section52, LyapunovFunctionDecreasesToTheTolerance) {
+  using Arm = TypeParam;
+  using S = typename Arm::S;
+  using Chain = typename Arm::Chain;
+  using Spheres = typename Arm::Spheres;
+  using Sv = cfik::Solver<Chain, Spheres, S>;
+  namespace br = cfik::model::baxter_right;
+  const Eigen::Matrix4d X_B0 = from_row_major(br::kX_B0);
+  const Eigen::Matrix3d R_B0 = X_B0.topLeftCorner<3, 3>();
+  const Eigen::Vector3d t_B0 = X_B0.topRightCorner<3, 1>();
+
+  cfik::Target<S> target;
+  target.mode = cfik::TaskMode::position;
+  target.X_BT.p = (R_B0 * Eigen::Vector3d(0.168867, -0.010499, 0.784523) + t_B0).cast<S>();
+  const Eigen::Vector3d d_wrist = R_B0 * Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d d_elbow = R_B0 * Eigen::Vector3d::UnitX();
+  target.n_tasks = 2;
+  target.tasks[0].point = br::points::k_wrist;
+  target.tasks[0].direction_B = d_wrist.cast<S>();
+  target.tasks[0].target_m = static_cast<S>(-0.14 + d_wrist.dot(t_B0));
+  target.tasks[1].point = br::points::k_elbow;
+  target.tasks[1].direction_B = d_elbow.cast<S>();
+  target.tasks[1].target_m = static_cast<S>(0.078 + d_elbow.dot(t_B0));
+
+  Eigen::Vector3d p_A = R_B0 * Eigen::Vector3d(0.35, -0.67, 0.7) + t_B0;
+  const Eigen::Vector3d v_A = R_B0 * Eigen::Vector3d(0.0, 0.05, 0.0);
+  const double r_A = 0.1;
+
+  typename Sv::JointVector q;
+  q << S(-0.18), S(-1.0), S(1.19), S(1.94), S(-0.67), S(1.03), S(0.50);
+  cfik::SolverParams<S> p;
+  p.eps_pos_m = static_cast<S>(tol<S>());
+  Sv solver(p);
+  const double dt = 0.01;
+  // V from an independent evaluation (double FK of the returned command).
+  auto lyapunov = [&](const typename Sv::JointVector& qq) {
+    Eigen::Matrix<double, 7, 1> qd = qq.template cast<double>();
+    typename Chain::template Frames<double> f;
+    Chain::link_frames(qd, f);
+    Eigen::Vector3d wrist, elbow;
+    Chain::point(f, br::points::k_wrist, wrist);
+    Chain::point(f, br::points::k_elbow, elbow);
+    const Eigen::Vector3d p_E = independent_fk<Arm>(qq).template topRightCorner<3, 1>();
+    Eigen::Matrix<double, 5, 1> e;
+    e.head<3>() = target.X_BT.p.template cast<double>() - p_E;
+    e(3) = static_cast<double>(target.tasks[0].target_m) - d_wrist.dot(wrist);
+    e(4) = static_cast<double>(target.tasks[1].target_m) - d_elbow.dot(elbow);
+    return 0.5 * e.squaredNorm();
+  };
+  std::vector<double> V{lyapunov(q)};
+  cfik::Status last = cfik::Status::hold;
+  int steps = 0;
+  for (; steps < 800 && last != cfik::Status::converged; ++steps) {  // at most 8 s
+    cfik::Scene<S> scene;
+    cfik::SphereObstacle<S> o;
+    o.p_B = p_A.cast<S>();
+    o.v_B = v_A.cast<S>();
+    o.radius_m = static_cast<S>(r_A);
+    ASSERT_EQ(scene.add_sphere(o), cfik::AddResult::ok);
+    typename Sv::JointVector q_cmd;
+    const auto r = solver.track(target, q, scene, static_cast<S>(dt), q_cmd);
+    // No predicted collision at any step: the command is collision-free.
+    ASSERT_TRUE(r.status == cfik::Status::converged || r.status == cfik::Status::off_target)
+        << "step " << steps << " " << cfik::to_string(r.status);
+    p_A += v_A * dt;
+    Eigen::Matrix<double, 7, 1> qd = q_cmd.template cast<double>();
+    typename Chain::template Frames<double> f;
+    Chain::link_frames(qd, f);
+    Eigen::Matrix<double, 3, Spheres::kSpheres> c;
+    Spheres::centres(f, c);
+    for (int k = 0; k < Spheres::kSpheres; ++k) {
+      ASSERT_GT((c.col(k) - p_A).norm(), Spheres::kRadius[std::size_t(k)] + r_A);
+    }
+    q = q_cmd;
+    last = r.status;
+    V.push_back(lyapunov(q));
+  }
+  ASSERT_EQ(last, cfik::Status::converged) << "after " << steps << " steps, V = " << V.back();
+  // Monotone up to a slack of 1e-9 per step (float: the rounding of the FK, ~1e-7 m errors).
+  const double slack = sizeof(S) == 8 ? 1e-12 : 1e-9;
+  for (std::size_t k = 1; k < V.size(); ++k) {
+    EXPECT_LE(V[k], V[k - 1] + slack) << "step " << k;
+  }
+  EXPECT_LE(V.back(), 2.5 * tol<S>() * tol<S>() * 2);  // every error <= tol (5 squared errors / 2)
+  EXPECT_GT(V.front(), 0.1);
+  std::printf("Section 5.2 (%s): V %.3g -> %.3g in %d steps of %.0f ms\n", sizeof(S) == 8 ? "double" : "float",
+              V.front(), V.back(), steps, dt * 1e3);
+}
+
+}  // namespace

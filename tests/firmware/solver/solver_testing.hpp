@@ -1,0 +1,157 @@
+// Shared helpers of the solver tests: the arms under test (typed tests), an independent FK
+// (plain 4x4 DH products from the model's DH constants, not the generated link_frames), random
+// configurations, and case counts (fewer in the sanitizer build).
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include "cfik/model/baxter_right.hpp"
+#include "cfik/model/iiwa7.hpp"
+#include "cfik/solver/rng.hpp"
+#include "cfik/solver/solver.hpp"
+
+namespace cfik_test {
+
+#ifdef NDEBUG
+constexpr int kSolveTargets = 500;
+constexpr int kPropertyScenes = 400;
+#else
+constexpr int kSolveTargets = 500;
+constexpr int kPropertyScenes = 60;
+#endif
+
+/// One arm under test: the generated namespace's constants and types.
+template <class ChainT, class SpheresT, typename Scalar, int kConv>
+struct ArmCase {
+  using Chain = ChainT;
+  using Spheres = SpheresT;
+  using S = Scalar;
+  static constexpr int kConvention = kConv;  // 0 = standard DH
+};
+
+namespace br = cfik::model::baxter_right;
+namespace iw = cfik::model::iiwa7;
+
+struct BaxterD : ArmCase<br::Chain, br::spheres_compact::Set, double, 0> {
+  static constexpr const auto& kA = br::kDhA;
+  static constexpr const auto& kAlpha = br::kDhAlpha;
+  static constexpr const auto& kD = br::kDhD;
+  static constexpr const auto& kOffset = br::kDhOffset;
+  static constexpr const auto& kX_B0 = br::kX_B0;
+  static constexpr const auto& kX_NE = br::kX_NE;
+};
+struct BaxterF : BaxterD {
+  using S = float;
+};
+struct IiwaD : ArmCase<iw::Chain, iw::spheres_compact::Set, double, 0> {
+  static constexpr const auto& kA = iw::kDhA;
+  static constexpr const auto& kAlpha = iw::kDhAlpha;
+  static constexpr const auto& kD = iw::kDhD;
+  static constexpr const auto& kOffset = iw::kDhOffset;
+  static constexpr const auto& kX_B0 = iw::kX_B0;
+  static constexpr const auto& kX_NE = iw::kX_NE;
+};
+struct IiwaF : IiwaD {
+  using S = float;
+};
+
+inline Eigen::Matrix4d from_row_major(const std::array<double, 16>& a) {
+  Eigen::Matrix4d m;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) m(r, c) = a[static_cast<std::size_t>(4 * r + c)];
+  return m;
+}
+
+/// X_BE by standard DH products, in double whatever S the solver used.
+template <class Arm, class Q>
+Eigen::Matrix4d independent_fk(const Q& q) {
+  Eigen::Matrix4d X = from_row_major(Arm::kX_B0);
+  for (int i = 0; i < Arm::Chain::kDof; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const double th = static_cast<double>(q[i]) + Arm::kOffset[k];
+    const double ct = std::cos(th), st = std::sin(th);
+    const double ca = std::cos(Arm::kAlpha[k]), sa = std::sin(Arm::kAlpha[k]);
+    Eigen::Matrix4d A;
+    A << ct, -st * ca, st * sa, Arm::kA[k] * ct,  //
+        st, ct * ca, -ct * sa, Arm::kA[k] * st,   //
+        0, sa, ca, Arm::kD[k],                    //
+        0, 0, 0, 1;
+    X = X * A;
+  }
+  return X * from_row_major(Arm::kX_NE);
+}
+
+/// ||[p_T - p_E; log(R_T R_E^T)]||_2 and its parts, in double.
+struct PoseErr {
+  double pos;
+  double rot;
+  double norm() const { return std::sqrt(pos * pos + rot * rot); }
+};
+inline PoseErr pose_err(const Eigen::Matrix4d& X_BT, const Eigen::Matrix4d& X_BE) {
+  const Eigen::Matrix3d R = X_BT.topLeftCorner<3, 3>() * X_BE.topLeftCorner<3, 3>().transpose();
+  const Eigen::AngleAxisd aa(R);
+  return {(X_BT.topRightCorner<3, 1>() - X_BE.topRightCorner<3, 1>()).norm(), std::abs(aa.angle())};
+}
+
+template <class Arm>
+typename cfik::Solver<typename Arm::Chain, typename Arm::Spheres, typename Arm::S>::JointVector random_q(
+    cfik::Rng& rng, double shrink = 0.0) {
+  using Chain = typename Arm::Chain;
+  typename cfik::Solver<typename Arm::Chain, typename Arm::Spheres, typename Arm::S>::JointVector q;
+  for (int i = 0; i < Chain::kDof; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const double lo = Chain::kQMin[k], hi = Chain::kQMax[k], m = shrink * (hi - lo);
+    q[i] = static_cast<typename Arm::S>(rng.uniform(lo + m, hi - m));
+  }
+  return q;
+}
+
+template <class Arm>
+typename cfik::Solver<typename Arm::Chain, typename Arm::Spheres, typename Arm::S>::JointVector mid_q() {
+  using Chain = typename Arm::Chain;
+  typename cfik::Solver<typename Arm::Chain, typename Arm::Spheres, typename Arm::S>::JointVector q;
+  for (int i = 0; i < Chain::kDof; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    q[i] = static_cast<typename Arm::S>(0.5 * (Chain::kQMin[k] + Chain::kQMax[k]));
+  }
+  return q;
+}
+
+/// The target pose of configuration q (from the independent FK), in the solver's scalar.
+template <class Arm, class Q>
+cfik::Target<typename Arm::S> target_of(const Q& q) {
+  using S = typename Arm::S;
+  const Eigen::Matrix4d X = independent_fk<Arm>(q);
+  cfik::Target<S> t;
+  // Re-orthonormalise in S so that the rotation passes the 1e-6 check in float.
+  const Eigen::Quaterniond qd(Eigen::Matrix3d(X.topLeftCorner<3, 3>()));
+  t.X_BT.R = qd.normalized().cast<S>().toRotationMatrix();
+  t.X_BT.p = X.topRightCorner<3, 1>().cast<S>();
+  return t;
+}
+
+template <class Q>
+bool inside_limits(const Q& q, const std::array<double, Q::RowsAtCompileTime>& lo,
+                   const std::array<double, Q::RowsAtCompileTime>& hi) {
+  for (int i = 0; i < Q::RowsAtCompileTime; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const double v = static_cast<double>(q[i]);
+    if (!(v >= lo[k] && v <= hi[k])) return false;
+  }
+  return true;
+}
+
+/// Convergence tolerance the tests ask for: 1e-6 in double, 2e-5 in float (float FK resolves
+/// about 1e-7 m on a 1 m arm; 1e-6 is at its noise floor).
+template <typename S>
+constexpr double tol() {
+  return sizeof(S) == sizeof(double) ? 1e-6 : 2e-5;
+}
+
+}  // namespace cfik_test

@@ -1,0 +1,257 @@
+// Solver::track: limits and velocity limits, convergence over successive control steps, and the
+// behaviour with an obstacle driving straight at the arm (evading, then clear) or at a sphere
+// no joint can move (hold).
+#include <gtest/gtest.h>
+
+#include "cfik/scene.hpp"
+#include "cfik/solver/constraints.hpp"
+#include "solver_testing.hpp"
+
+namespace {
+
+using namespace cfik_test;
+
+template <class Arm>
+class Track : public ::testing::Test {};
+using Arms = ::testing::Types<BaxterD, BaxterF, IiwaD, IiwaF>;
+TYPED_TEST_SUITE(Track, Arms);
+
+template <class Q, class Chain>
+void expect_step_ok(const Q& q_now, const Q& q_cmd, double dt) {
+  for (int i = 0; i < Chain::kDof; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    EXPECT_LE(std::abs(static_cast<double>(q_cmd[i]) - static_cast<double>(q_now[i])), Chain::kVMax[k] * static_cast<double>(static_cast<typename Q::Scalar>(dt)) + 1e-12);
+    EXPECT_GE(static_cast<double>(q_cmd[i]), Chain::kQMin[k]);
+    EXPECT_LE(static_cast<double>(q_cmd[i]), Chain::kQMax[k]);
+  }
+}
+
+TYPED_TEST(Track, ConvergesOverControlStepsWithinTheLimits) {
+  using Arm = TypeParam;
+  using S = typename Arm::S;
+  using Chain = typename Arm::Chain;
+  using Sv = cfik::Solver<Chain, typename Arm::Spheres, S>;
+  cfik::SolverParams<S> p;
+  p.eps_pose_norm = static_cast<S>(tol<S>());
+  Sv solver(p);
+  cfik::Rng rng(3);
+  const double dt = 0.01;
+  int converged = 0;
+  for (int t = 0; t < 20; ++t) {
+    const auto q_goal = random_q<Arm>(rng, 0.1);
+    typename Sv::JointVector q = q_goal;
+    for (int i = 0; i < Sv::kDof; ++i) q[i] += static_cast<S>(rng.uniform(-0.3, 0.3));
+    for (int i = 0; i < Sv::kDof; ++i) {
+      q[i] = std::clamp(q[i], static_cast<S>(Chain::kQMin[std::size_t(i)]), static_cast<S>(Chain::kQMax[std::size_t(i)]));
+    }
+    const auto target = target_of<Arm>(q_goal);
+    cfik::Status last = cfik::Status::hold;
+    for (int step = 0; step < 300; ++step) {
+      typename Sv::JointVector q_cmd;
+      const auto r = solver.track(target, q, static_cast<S>(dt), q_cmd);
+      ASSERT_TRUE(r.status == cfik::Status::converged || r.status == cfik::Status::off_target);
+      expect_step_ok<typename Sv::JointVector, Chain>(q, q_cmd, dt);
+      ASSERT_LE(r.iterations, p.track_iterations);
+      q = q_cmd;
+      last = r.status;
+      if (last == cfik::Status::converged) break;
+    }
+    if (last == cfik::Status::converged) ++converged;
+  }
+  EXPECT_GE(converged, 19);
+}
+
+TYPED_TEST(Track, FarTargetMovesAtMostVmaxDt) {
+  using Arm = TypeParam;
+  using S = typename Arm::S;
+  using Chain = typename Arm::Chain;
+  using Sv = cfik::Solver<Chain, typename Arm::Spheres, S>;
+  Sv solver;
+  cfik::Rng rng(4);
+  for (int t = 0; t < 50; ++t) {
+    const auto target = target_of<Arm>(random_q<Arm>(rng));
+    const auto q = random_q<Arm>(rng);
+    typename Sv::JointVector q_cmd;
+    const auto r = solver.track(target, q, S(0.004), q_cmd);
+    EXPECT_EQ(r.status, cfik::Status::off_target);
+    expect_step_ok<typename Sv::JointVector, Chain>(q, q_cmd, 0.004);
+  }
+}
+
+TYPED_TEST(Track, AtTheTargetHoldsStill) {
+  using Arm = TypeParam;
+  using S = typename Arm::S;
+  using Sv = cfik::Solver<typename Arm::Chain, typename Arm::Spheres, S>;
+  cfik::SolverParams<S> p;
+  p.eps_pose_norm = static_cast<S>(tol<S>());
+  Sv solver(p);
+  cfik::Rng rng(8);
+  const auto q = random_q<Arm>(rng, 0.1);
+  typename Sv::JointVector q_cmd;
+  const auto r = solver.track(target_of<Arm>(q), q, S(0.01), q_cmd);
+  EXPECT_EQ(r.status, cfik::Status::converged);
+  EXPECT_EQ(r.iterations, 0);
+  EXPECT_EQ(q_cmd, q);
+}
+
+// Sphere centres of q, in double.
+template <class Arm, class Q>
+Eigen::Matrix<double, 3, Arm::Spheres::kSpheres> centres_of(const Q& q) {
+  using Chain = typename Arm::Chain;
+  Eigen::Matrix<double, Chain::kDof, 1> qd;
+  for (int i = 0; i < Chain::kDof; ++i) qd[i] = static_cast<double>(q[i]);
+  typename Chain::template Frames<double> f;
+  Chain::link_frames(qd, f);
+  Eigen::Matrix<double, 3, Arm::Spheres::kSpheres> c;
+  Arm::Spheres::centres(f, c);
+  return c;
+}
+
+// Worst psi of the arm at q when it holds (v_m = 0), every pair, in double.
+template <class Arm, class Q, class SceneT>
+double hold_psi(const Q& q, const SceneT& scene, double dt, double margin) {
+  using Chain = typename Arm::Chain;
+  using S = typename Arm::S;
+  cfik::ConstraintConfig<S> cfg;
+  cfg.dt_s = static_cast<S>(dt);
+  cfg.margin_m = static_cast<S>(margin);
+  Eigen::Matrix<S, Chain::kDof, 1> g;
+  return static_cast<double>(cfik::constraint_gradient<Chain, typename Arm::Spheres>(q, q, scene, cfg, g).psi_max);
+}
+
+TYPED_TEST(Track, ObstacleDrivingStraightAtTheArm) {
+  // An obstacle aimed at the sphere second from the tip, 0.9 m away at 0.3 m/s, until it reaches
+  // where that sphere started. Every step: converged / off_target leave no overlap at the end of
+  // the step (the obstacle moved on by v dt); evading lowers the worst psi against holding;
+  // hold returns q_now; a predicted collision is never answered by hold while evasion exists
+  // (the first predicted step).
+  using Arm = TypeParam;
+  using S = typename Arm::S;
+  using Chain = typename Arm::Chain;
+  using Spheres = typename Arm::Spheres;
+  using Sv = cfik::Solver<Chain, Spheres, S>;
+  cfik::SolverParams<S> p;
+  p.margin_m = S(0.05);
+  Sv solver(p);
+  cfik::Rng rng(12);
+  const double dt = 0.01, r_A = 0.08, speed = 0.3;
+  int evading_seen = 0, first_predicted_ok = 0, runs = 0, clean_runs = 0;
+  for (int t = 0; t < 6; ++t) {
+    auto q = random_q<Arm>(rng, 0.2);
+    const auto target = target_of<Arm>(q);  // keep the current pose if possible
+    const int m = Spheres::kSpheres - 2;
+    const Eigen::Vector3d p_m = centres_of<Arm>(q).col(m);
+    const Eigen::Vector3d dir = Eigen::Vector3d(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)).normalized();
+    Eigen::Vector3d p_A = p_m + dir * 0.9;
+    const Eigen::Vector3d v_A = -dir * speed;
+    bool predicted = false, hit = false;
+    ++runs;
+    for (int step = 0; step < static_cast<int>(0.9 / speed / dt); ++step) {
+      cfik::Scene<S> scene;
+      cfik::SphereObstacle<S> o;
+      o.p_B = p_A.cast<S>();
+      o.v_B = v_A.cast<S>();
+      o.radius_m = static_cast<S>(r_A);
+      ASSERT_EQ(scene.add_sphere(o), cfik::AddResult::ok);
+      typename Sv::JointVector q_cmd;
+      const auto r = solver.track(target, q, scene, static_cast<S>(dt), q_cmd);
+      ASSERT_NE(r.status, cfik::Status::invalid_input);
+      expect_step_ok<typename Sv::JointVector, Chain>(q, q_cmd, dt);
+      const double psi_hold = hold_psi<Arm>(q, scene, dt, 0.05);
+      if (psi_hold > 0 && !predicted) {
+        predicted = true;
+        if (r.status != cfik::Status::hold) ++first_predicted_ok;
+      }
+      const Eigen::Vector3d p_A_next = p_A + v_A * dt;
+      const auto c = centres_of<Arm>(q_cmd);
+      switch (r.status) {
+        case cfik::Status::converged:
+        case cfik::Status::off_target:
+          for (int k = 0; k < Spheres::kSpheres; ++k) {
+            ASSERT_GT((c.col(k) - p_A_next).norm(), Spheres::kRadius[std::size_t(k)] + r_A) << "step " << step;
+          }
+          break;
+        case cfik::Status::evading:
+          ++evading_seen;
+          EXPECT_GT(psi_hold, 0.0);
+          EXPECT_LT(static_cast<double>(r.max_psi), psi_hold + 1e-5);
+          break;
+        case cfik::Status::hold:
+          EXPECT_EQ(q_cmd, q);
+          break;
+        default:
+          ADD_FAILURE() << cfik::to_string(r.status);
+      }
+      for (int k = 0; k < Spheres::kSpheres; ++k) {
+        if ((c.col(k) - p_A_next).norm() <= Spheres::kRadius[std::size_t(k)] + r_A) hit = true;
+      }
+      q = q_cmd;
+      p_A = p_A_next;
+    }
+    EXPECT_TRUE(predicted);
+    if (!hit) ++clean_runs;
+  }
+  EXPECT_EQ(first_predicted_ok, runs);
+  this->RecordProperty("evading_steps", evading_seen);
+  // Velocity obstacles with a 5 cm margin: the arm gets out of the way in most runs (an obstacle
+  // that keeps coming can corner the arm; docs/solver.md, open issues).
+  EXPECT_GE(clean_runs, runs / 2);
+}
+
+TEST(TrackHold, HoldsWhenNoJointCanLowerPsi) {
+  // iiwa7's sphere B is fixed to the base (link 0): an obstacle heading at it keeps psi > 0
+  // whatever the joints do, so no step lowers the worst psi: hold, q_cmd = q_now.
+  using Chain = cfik::model::iiwa7::Chain;
+  using Spheres = cfik::model::iiwa7::spheres_compact::Set;
+  using Sv = cfik::Solver<Chain, Spheres, double>;
+  Sv solver;
+  Sv::JointVector q;
+  q << 0.2, 0.5, 0.1, -1.2, 0.3, 0.8, 0.0;
+  auto target = target_of<IiwaD>(q);
+  target.X_BT.p.x() += 0.2;  // somewhere else: the arm would like to move
+  cfik::Scene<double> scene;
+  cfik::SphereObstacle<double> o;
+  o.p_B = Eigen::Vector3d(-0.8, 0.0, 0.08);  // level with the base sphere, behind the arm
+  o.v_B = Eigen::Vector3d(0.5, 0.0, 0.0);
+  o.radius_m = 0.1;
+  ASSERT_EQ(scene.add_sphere(o), cfik::AddResult::ok);
+  Sv::JointVector q_cmd;
+  const auto r = solver.track(target, q, scene, 0.01, q_cmd);
+  EXPECT_EQ(r.status, cfik::Status::hold);
+  EXPECT_EQ(q_cmd, q);
+  EXPECT_GT(r.max_psi, 0.0);
+}
+
+TEST(TrackStatic, NeverEntersABoxOnTheWayToTheTarget) {
+  // A box between the hand and a target: the arm stops short (off_target) and never overlaps.
+  using Chain = cfik::model::iiwa7::Chain;
+  using Spheres = cfik::model::iiwa7::spheres_compact::Set;
+  using Sv = cfik::Solver<Chain, Spheres, double>;
+  Sv solver;
+  Sv::JointVector q;
+  q << 0.0, 0.6, 0.0, -1.2, 0.0, 0.9, 0.0;
+  const auto c0 = centres_of<IiwaD>(q);
+  auto target = target_of<IiwaD>(q);
+  target.mode = cfik::TaskMode::position;
+  target.X_BT.p.z() -= 0.5;  // straight down through the box
+  cfik::Scene<double> scene;
+  cfik::BoxObstacle<double> b;
+  b.X_BO.p = c0.col(6) - Eigen::Vector3d(0, 0, 0.055 + 0.1 + 0.05);
+  b.half_extents_m = Eigen::Vector3d(0.3, 0.3, 0.05);
+  ASSERT_EQ(scene.add_box(b), cfik::AddResult::ok);
+  for (int step = 0; step < 300; ++step) {
+    Sv::JointVector q_cmd;
+    const auto r = solver.track(target, q, scene, 0.01, q_cmd);
+    ASSERT_NE(r.status, cfik::Status::invalid_input);
+    ASSERT_NE(r.status, cfik::Status::converged);
+    q = q_cmd;
+    const auto c = centres_of<IiwaD>(q);
+    for (int k = 0; k < Spheres::kSpheres; ++k) {
+      const Eigen::Vector3d d = (c.col(k) - b.X_BO.p).cwiseAbs() - b.half_extents_m;
+      const double sd = d.cwiseMax(0.0).norm() + std::min(d.maxCoeff(), 0.0);
+      ASSERT_GT(sd, Spheres::kRadius[std::size_t(k)]) << "step " << step << " sphere " << k;
+    }
+  }
+}
+
+}  // namespace

@@ -1,0 +1,364 @@
+"""model_gen error cases (ctest: model_gen_errors_py).
+
+Every malformed model file must stop `python3 -m model_gen generate` with exit status 2 and one
+message `model_gen: error: FILE:LINE: FIELD: what is wrong` (docs/model-format.md, "Errors"),
+without writing a header. import-urdf errors name the file and the offending link or joint (URDF
+elements carry no line numbers in xml.etree, so those messages have none).
+
+Standard library only; runs with any python3 that has the generator's dependencies:
+    cd tests/model_gen && python3 -m unittest -v test_model_gen_errors
+"""
+
+import contextlib
+import io
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import textwrap
+import unittest
+from types import SimpleNamespace
+
+REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+if REPO not in sys.path:
+    sys.path.insert(0, REPO)
+
+from model_gen import __main__ as cli  # noqa: E402  (the command line's main(argv))
+
+# A small valid arm. Each test changes one line (or drops one) and names the line the error must
+# point at.
+VALID = textwrap.dedent(
+    """\
+    name: tiny
+    kind: arm
+    convention: standard
+    joints:
+      - name: j1
+        a: 0.1
+        alpha: "pi/2"
+        d: 0.2
+        min: -1
+        max: 1
+        vmax: 1.5
+      - name: j2
+        a: 0.3
+        alpha: 0
+        d: 0
+        min: -2
+        max: 2
+        vmax: 1.5
+    tools:
+      flange: {xyz: [0, 0, 0.05]}
+    tool: flange
+    points:
+      elbow: {link: 1, at: [0, 0, 0]}
+    sphere_sets:
+      main:
+        spheres:
+          - {name: s1, link: 1, centre: [0, 0, 0], radius: 0.1}
+          - {name: s2, link: 2, centre: [0.1, 0, 0], radius: 0.1}
+      both:
+        include: [main]
+    """
+)
+
+VALID_CHAIN = textwrap.dedent(
+    """\
+    name: tiny_chain
+    kind: arm
+    convention: chain
+    joints:
+      - name: j1
+        origin: {xyz: [0, 0, 0.1], rpy: [0, 0, 0]}
+        axis: [0, 0, 1]
+        min: -1
+        max: 1
+        vmax: 1
+    sphere_sets:
+      main:
+        spheres:
+          - {name: s1, link: 1, centre: [0, 0, 0], radius: 0.1}
+    """
+)
+
+URDF = textwrap.dedent(
+    """\
+    <?xml version="1.0"?>
+    <robot name="two_link">
+      <link name="base"/>
+      <link name="l1"/>
+      <link name="l2"/>
+      <link name="l3"/>
+      <joint name="j1" type="revolute">
+        <parent link="base"/><child link="l1"/>
+        <origin xyz="0 0 0.1" rpy="0 0 0"/><axis xyz="0 0 1"/>
+        <limit lower="-1" upper="1" velocity="1"/>
+      </joint>
+      <joint name="j2" type="revolute">
+        <parent link="l1"/><child link="l2"/>
+        <origin xyz="0 0 0.2" rpy="0 0 0"/><axis xyz="0 1 0"/>
+        <limit lower="-1" upper="1" velocity="1"/>
+      </joint>
+      <joint name="slide" type="prismatic">
+        <parent link="l2"/><child link="l3"/>
+        <origin xyz="0 0 0.1" rpy="0 0 0"/><axis xyz="0 0 1"/>
+        <limit lower="0" upper="0.1" velocity="1"/>
+      </joint>
+    </robot>
+    """
+)
+
+
+def line_of(text, fragment):
+    """1-based line of the first line of `text` that contains `fragment`."""
+    for i, line in enumerate(text.splitlines(), start=1):
+        if fragment in line:
+            return i
+    raise AssertionError(f"fragment {fragment!r} not in the model text")
+
+
+def replace_once(text, old, new):
+    assert text.count(old) == 1, f"{old!r} must occur exactly once"
+    return text.replace(old, new)
+
+
+class _GeneratorCase(unittest.TestCase):
+    def setUp(self):
+        self._tmp = tempfile.TemporaryDirectory(prefix="model_gen_errors_")
+        self.tmp = self._tmp.name
+        self.out = os.path.join(self.tmp, "out")
+
+    def tearDown(self):
+        self._tmp.cleanup()
+
+    def run_model_gen(self, *args):
+        """`python3 -m model_gen ARGS`, in this process (fast): returncode, stdout, stderr.
+
+        An exception other than the generator's ModelError propagates and fails the test, as a
+        traceback would. CommandLine below runs a few cases as real processes.
+        """
+        out, err = io.StringIO(), io.StringIO()
+        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+            try:
+                rc = cli.main(list(args))
+            except SystemExit as exc:  # argparse usage errors
+                rc = exc.code
+        return SimpleNamespace(returncode=rc, stdout=out.getvalue(), stderr=err.getvalue())
+
+    def write(self, name, text):
+        path = os.path.join(self.tmp, name)
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(text)
+        return path
+
+    def generate(self, text, name="tiny.yaml"):
+        path = self.write(name, text)
+        return path, self.run_model_gen("generate", path, "-o", self.out)
+
+    def assert_model_error(self, text, field, line, *words):
+        """Exit 2, one message 'model_gen: error: FILE:LINE: FIELD: ...' and no header written."""
+        path, proc = self.generate(text)
+        self.assertEqual(proc.returncode, 2, f"stdout: {proc.stdout}\nstderr: {proc.stderr}")
+        msg = proc.stderr.strip()
+        pattern = rf"^model_gen: error: {re.escape(path)}:{line}: {re.escape(field)}: \S.*$"
+        self.assertRegex(msg, pattern, "the message must name the file, the line and the field")
+        self.assertNotIn("Traceback", proc.stderr)
+        for w in words:
+            self.assertIn(w, msg)
+        written = os.listdir(self.out) if os.path.isdir(self.out) else []
+        self.assertEqual(written, [], "no header may be written for a malformed model")
+        return msg
+
+
+class GenerateErrors(_GeneratorCase):
+    def test_valid_models_generate(self):
+        # The baselines are valid, so each error below comes from its one change.
+        for text, name in ((VALID, "tiny"), (VALID_CHAIN, "tiny_chain")):
+            path, proc = self.generate(text, f"{name}.yaml")
+            self.assertEqual(proc.returncode, 0, proc.stderr)
+            self.assertTrue(os.path.isfile(os.path.join(self.out, f"{name}.hpp")))
+
+    def test_missing_field(self):
+        text = replace_once(VALID, "    d: 0.2\n", "")
+        # A missing key is reported at the mapping that lacks it (the joint's first line).
+        self.assert_model_error(text, "joints[0].d", line_of(text, "- name: j1"), "missing")
+
+    def test_missing_top_level_field(self):
+        text = VALID.split("sphere_sets:")[0]
+        self.assert_model_error(text, "sphere_sets", 1, "missing")
+
+    def test_wrong_list_length(self):
+        text = replace_once(VALID, "centre: [0.1, 0, 0]", "centre: [0.1, 0]")
+        self.assert_model_error(text, "sphere_sets.main.spheres[1].centre", line_of(text, "name: s2"),
+                                "expected 3 entries, got 2")
+
+    def test_wrong_list_length_of_a_pose(self):
+        text = replace_once(VALID, "flange: {xyz: [0, 0, 0.05]}", "flange: {xyz: [0, 0, 0.05, 1]}")
+        self.assert_model_error(text, "tools.flange.xyz", line_of(text, "flange: {"), "expected 3 entries")
+
+    def test_non_number(self):
+        text = replace_once(VALID, "    d: 0.2", "    d: abc")
+        self.assert_model_error(text, "joints[0].d", line_of(text, "d: abc"), "expected a number", "abc")
+
+    def test_non_number_angle(self):
+        text = replace_once(VALID, 'alpha: "pi/2"', 'alpha: "half a turn"')
+        self.assert_model_error(text, "joints[0].alpha", line_of(text, "half a turn"), "angle")
+
+    def test_unknown_convention(self):
+        text = replace_once(VALID, "convention: standard", "convention: denavit")
+        self.assert_model_error(text, "convention", line_of(text, "convention:"), "unknown convention", "denavit")
+
+    def test_unknown_kind(self):
+        text = replace_once(VALID, "kind: arm", "kind: robot")
+        self.assert_model_error(text, "kind", 2, "unknown kind")
+
+    def test_sphere_on_a_link_that_does_not_exist(self):
+        text = replace_once(VALID, "{name: s2, link: 2,", "{name: s2, link: 3,")
+        self.assert_model_error(text, "sphere_sets.main.spheres[1].link", line_of(text, "name: s2"),
+                                "link 3 does not exist")
+
+    def test_negative_link(self):
+        text = replace_once(VALID, "{name: s1, link: 1,", "{name: s1, link: -1,")
+        self.assert_model_error(text, "sphere_sets.main.spheres[0].link", line_of(text, "name: s1"), "does not exist")
+
+    def test_point_on_a_link_that_does_not_exist(self):
+        text = replace_once(VALID, "elbow: {link: 1,", "elbow: {link: 9,")
+        self.assert_model_error(text, "points.elbow.link", line_of(text, "elbow:"), "link 9 does not exist")
+
+    def test_min_greater_than_max(self):
+        text = replace_once(VALID, "    min: -2\n", "    min: 3\n")
+        self.assert_model_error(text, "joints[1].min", line_of(text, "min: 3"), "min", "max")
+
+    def test_min_equal_to_max(self):
+        # docs/model-format.md: `min < max` is required.
+        text = replace_once(VALID, "    min: -2\n", "    min: 2\n")
+        self.assert_model_error(text, "joints[1].min", line_of(text, "min: 2"), "min", "max")
+
+    def test_non_positive_radius(self):
+        for radius in ("0", "-0.1"):
+            with self.subTest(radius=radius):
+                text = replace_once(VALID, "centre: [0, 0, 0], radius: 0.1}", f"centre: [0, 0, 0], radius: {radius}}}")
+                self.assert_model_error(text, "sphere_sets.main.spheres[0].radius", line_of(text, "name: s1"),
+                                        "radius must be > 0")
+
+    def test_non_positive_velocity_limit(self):
+        text = replace_once(VALID, "    vmax: 1.5\n  - name: j2", "    vmax: 0\n  - name: j2")
+        self.assert_model_error(text, "joints[0].vmax", line_of(text, "vmax: 0"), "> 0")
+
+    def test_zero_axis(self):
+        text = replace_once(VALID_CHAIN, "axis: [0, 0, 1]", "axis: [0, 0, 0]")
+        self.assert_model_error(text, "joints[0].axis", line_of(text, "axis:"), "zero")
+
+    def test_non_unit_axis(self):
+        text = replace_once(VALID_CHAIN, "axis: [0, 0, 1]", "axis: [0, 0, 2]")
+        self.assert_model_error(text, "joints[0].axis", line_of(text, "axis:"), "unit")
+
+    def test_unknown_include(self):
+        text = replace_once(VALID, "include: [main]", "include: [main, gripper]")
+        self.assert_model_error(text, "sphere_sets.both.include[1]", line_of(text, "include:"),
+                                "unknown sphere set", "gripper")
+
+    def test_unknown_tool(self):
+        text = replace_once(VALID, "tool: flange", "tool: gripper")
+        self.assert_model_error(text, "tool", line_of(text, "tool: gripper"), "gripper")
+
+    def test_bad_yaml(self):
+        text = replace_once(VALID, "    a: 0.3\n", "    a: 0.3: 4\n")
+        self.assert_model_error(text, "yaml", line_of(text, "a: 0.3: 4"), "mapping values")
+
+    def test_bad_yaml_unclosed_bracket(self):
+        text = replace_once(VALID, "centre: [0.1, 0, 0]", "centre: [0.1, 0, 0")
+        path, proc = self.generate(text)
+        self.assertEqual(proc.returncode, 2)
+        # PyYAML notices the missing ']' where the flow sequence cannot continue: at or after the
+        # line with the error.
+        m = re.match(rf"^model_gen: error: {re.escape(path)}:(\d+): yaml: ", proc.stderr)
+        self.assertIsNotNone(m, proc.stderr)
+        self.assertGreaterEqual(int(m.group(1)), line_of(text, "name: s2"))
+
+    def test_empty_file(self):
+        self.assert_model_error("", "file", 1, "empty")
+
+    def test_missing_file(self):
+        path = os.path.join(self.tmp, "nope.yaml")
+        proc = self.run_model_gen("generate", path, "-o", self.out)
+        self.assertEqual(proc.returncode, 2)
+        self.assertIn(path, proc.stderr)
+        self.assertNotIn("Traceback", proc.stderr)
+
+
+class ImportUrdfErrors(_GeneratorCase):
+    def import_urdf(self, root, tip):
+        urdf = self.write("two_link.urdf", URDF)
+        out = os.path.join(self.tmp, "imported.yaml")
+        return urdf, out, self.run_model_gen("import-urdf", urdf, "--root", root, "--tip", tip, "-o", out)
+
+    def assert_urdf_error(self, root, tip, field, *words):
+        urdf, out, proc = self.import_urdf(root, tip)
+        self.assertEqual(proc.returncode, 2, proc.stderr)
+        self.assertRegex(proc.stderr.strip(), rf"^model_gen: error: {re.escape(urdf)}: {re.escape(field)}: \S")
+        self.assertNotIn("Traceback", proc.stderr)
+        for w in words:
+            self.assertIn(w, proc.stderr)
+        self.assertFalse(os.path.exists(out), "no model file may be written")
+
+    def test_valid_part_imports_and_generates(self):
+        urdf, out, proc = self.import_urdf("base", "l2")
+        self.assertEqual(proc.returncode, 0, proc.stderr)
+        gen = self.run_model_gen("generate", out, "-o", self.out)
+        self.assertEqual(gen.returncode, 0, gen.stderr)
+        self.assertTrue(os.path.isfile(os.path.join(self.out, "two_link.hpp")))
+
+    def test_unknown_tip_link(self):
+        self.assert_urdf_error("base", "hand", "--tip", "hand")
+
+    def test_unknown_root_link(self):
+        self.assert_urdf_error("world", "l2", "--root", "world")
+
+    def test_root_not_an_ancestor(self):
+        self.assert_urdf_error("l2", "l1", "--root", "not an ancestor")
+
+    def test_prismatic_joint(self):
+        self.assert_urdf_error("base", "l3", "joint slide", "prismatic")
+
+    def test_malformed_xml(self):
+        urdf = self.write("broken.urdf", "<robot name='x'><link name='a'></robot>")
+        proc = self.run_model_gen("import-urdf", urdf, "--root", "a", "--tip", "a", "-o",
+                                  os.path.join(self.tmp, "x.yaml"))
+        self.assertEqual(proc.returncode, 2)
+        self.assertIn(urdf, proc.stderr)
+        self.assertNotIn("Traceback", proc.stderr)
+
+
+class CommandLine(_GeneratorCase):
+    """The same contract through a real `python3 -m model_gen` process: its exit status is 2."""
+
+    def run_model_gen(self, *args):
+        env = dict(os.environ, PYTHONPATH=REPO, PYTHONDONTWRITEBYTECODE="1")
+        return subprocess.run([sys.executable, "-m", "model_gen", *args],
+                              cwd=self.tmp, env=env, capture_output=True, text=True, timeout=60)
+
+    def test_valid_model_exits_0(self):
+        path, proc = self.generate(VALID)
+        self.assertEqual(proc.returncode, 0, proc.stderr)
+
+    def test_malformed_model_exits_2(self):
+        text = replace_once(VALID, "    min: -2\n", "    min: 3\n")
+        self.assert_model_error(text, "joints[1].min", line_of(text, "min: 3"), "min")
+
+    def test_missing_file_exits_2(self):
+        proc = self.run_model_gen("generate", os.path.join(self.tmp, "nope.yaml"), "-o", self.out)
+        self.assertEqual(proc.returncode, 2, proc.stderr)
+        self.assertNotIn("Traceback", proc.stderr)
+
+    def test_urdf_error_exits_2(self):
+        urdf = self.write("two_link.urdf", URDF)
+        proc = self.run_model_gen("import-urdf", urdf, "--root", "base", "--tip", "l3", "-o",
+                                  os.path.join(self.tmp, "x.yaml"))
+        self.assertEqual(proc.returncode, 2, proc.stderr)
+        self.assertIn("prismatic", proc.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()

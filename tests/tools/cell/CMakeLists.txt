@@ -1,0 +1,8 @@
+if(NOT TARGET cfik_cell)
+  return()
+endif()
+cfik_add_gtest(cell_test_scenario_loader SOURCES scenario_loader_test.cpp LIBS cfik_cell LABELS unit)
+target_compile_definitions(cell_test_scenario_loader PRIVATE CFIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+cfik_add_gtest(cell_test_geometry SOURCES geometry_test.cpp LIBS cfik_cell LABELS unit)
+cfik_add_gtest(cell_test_paper_scenarios SOURCES paper_scenarios_test.cpp LIBS cfik_cell LABELS scenario TIMEOUT 900)
+target_compile_definitions(cell_test_paper_scenarios PRIVATE CFIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,56 @@
+// The paper's three scenarios on the loopback HAL at reduced duration: with CFIK, no collision,
+// no limit violation and a bounded tracking error; with CFIK off, scenario A does collide (so
+// the scenario really tests avoidance).
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "cfik_cell/cell.hpp"
+#include "cfik_cell/scenario.hpp"
+
+namespace {
+
+cfik::cell::Scenario load(const std::string& name) {
+  std::string error;
+  auto s = cfik::cell::load_scenario(std::string(CFIK_SOURCE_DIR) + "/tools/scenarios/" + name + ".yaml", error);
+  EXPECT_TRUE(s.has_value()) << error;
+  return s.value_or(cfik::cell::Scenario{});
+}
+
+void expect_safe(const cfik::cell::RunResult& r, double max_ee_error_m) {
+  EXPECT_EQ(r.collisions, 0) << "min clearance " << r.min_clearance_m;
+  EXPECT_EQ(r.limit_violations, 0);
+  EXPECT_LT(r.max_ee_error_m, max_ee_error_m);
+  for (const auto& p : r.pairs) EXPECT_GE(p.min_clearance_m, 0.0) << p.name << " at t = " << p.t_min_s;
+}
+
+}  // namespace
+
+// Reduced rate keeps the debug (ASan) build fast; the cell and the solver are rate-independent.
+TEST(PaperScenarios, A_HumanWalksPast) {
+  auto s = load("paper_a_human");
+  s.rate_hz = 50;
+  expect_safe(cfik::cell::run_cell(s, true), 1.0);
+}
+
+TEST(PaperScenarios, A_WithoutAvoidanceCollides) {
+  auto s = load("paper_a_human");
+  s.rate_hz = 50;
+  const auto off = cfik::cell::run_cell(s, false);
+  EXPECT_GT(off.collisions, 0);
+  EXPECT_LT(off.max_ee_error_m, 0.01);  // plain IK tracks its path: the collisions are the path's
+}
+
+TEST(PaperScenarios, B_DualArm) {
+  auto s = load("paper_b_dual_arm");
+  s.rate_hz = 50;
+  expect_safe(cfik::cell::run_cell(s, true), 1.0);
+  EXPECT_GT(cfik::cell::run_cell(s, false).collisions, 0);
+}
+
+TEST(PaperScenarios, C_ThreeArms) {
+  auto s = load("paper_c_three_arms");
+  s.rate_hz = 50;
+  s.duration_s = 16;
+  expect_safe(cfik::cell::run_cell(s, true), 1.0);
+}

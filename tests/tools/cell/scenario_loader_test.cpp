@@ -1,0 +1,85 @@
+// Scenario files: the paper's three load; malformed files fail with file, line and field.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "cfik_cell/scenario.hpp"
+
+namespace {
+
+const std::string kDir = std::string(CFIK_SOURCE_DIR) + "/tools/scenarios/";
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+const char* kMinimal = R"(name: t
+rate_hz: 100
+duration_s: 1
+arms:
+  - name: a
+    model: iiwa7
+    mode: cfik
+    avoidance_set: compact
+    clearance_set: dense
+    start_q: [0, 0.3, 0, -1.2, 0, 0.9, 0]
+    path:
+      - {t: 0, q: [0, 0.3, 0, -1.2, 0, 0.9, 0]}
+)";
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+void expect_error(const std::string& text, const std::string& line, const std::string& field, const std::string& what) {
+  const std::string path = write_temp("bad.yaml", text);
+  std::string error;
+  EXPECT_FALSE(cfik::cell::load_scenario(path, error).has_value());
+  EXPECT_NE(error.find(path + ":" + line + ":"), std::string::npos) << error;
+  EXPECT_NE(error.find(field), std::string::npos) << error;
+  EXPECT_NE(error.find(what), std::string::npos) << error;
+}
+
+}  // namespace
+
+TEST(ScenarioLoader, PaperScenariosLoad) {
+  for (const char* name : {"paper_a_human", "paper_b_dual_arm", "paper_c_three_arms"}) {
+    std::string error;
+    const auto s = cfik::cell::load_scenario(kDir + name + ".yaml", error);
+    ASSERT_TRUE(s.has_value()) << error;
+    EXPECT_EQ(s->name, name);
+    EXPECT_FALSE(s->arms.empty());
+  }
+}
+
+TEST(ScenarioLoader, MinimalLoads) {
+  std::string error;
+  const auto s = cfik::cell::load_scenario(write_temp("ok.yaml", kMinimal), error);
+  ASSERT_TRUE(s.has_value()) << error;
+  EXPECT_EQ(s->arms[0].path.size(), 1u);
+}
+
+TEST(ScenarioLoader, MissingField) { expect_error(replaced(kMinimal, "rate_hz: 100\n", ""), "1", "rate_hz", "missing"); }
+TEST(ScenarioLoader, UnknownModel) { expect_error(replaced(kMinimal, "model: iiwa7", "model: ur5"), "6", "arms[0].model", "unknown arm model"); }
+TEST(ScenarioLoader, UnknownSet) { expect_error(replaced(kMinimal, "avoidance_set: compact", "avoidance_set: huge"), "8", "avoidance_set", "no avoidance set"); }
+TEST(ScenarioLoader, WrongLength) { expect_error(replaced(kMinimal, "start_q: [0, 0.3, 0, -1.2, 0, 0.9, 0]", "start_q: [0, 0.3]"), "10", "start_q", "expected 7 entries"); }
+TEST(ScenarioLoader, NotANumber) { expect_error(replaced(kMinimal, "duration_s: 1", "duration_s: soon"), "3", "duration_s", "expected a number"); }
+TEST(ScenarioLoader, OutsideLimits) { expect_error(replaced(kMinimal, "start_q: [0, 0.3,", "start_q: [0, 3.0,"), "10", "start_q[1]", "outside the joint limits"); }
+TEST(ScenarioLoader, BadMode) { expect_error(replaced(kMinimal, "mode: cfik", "mode: fast"), "7", "arms[0].mode", "expected 'cfik' or 'plain'"); }
+TEST(ScenarioLoader, TimesMustIncrease) {
+  expect_error(replaced(kMinimal, "      - {t: 0, q: [0, 0.3, 0, -1.2, 0, 0.9, 0]}\n",
+                        "      - {t: 1, q: [0, 0.3, 0, -1.2, 0, 0.9, 0]}\n      - {t: 1, xyz: [0.5, 0, 0.5]}\n"),
+               "13", "path[1].t", "must increase");
+}
+TEST(ScenarioLoader, BadYaml) { expect_error(std::string(kMinimal) + "  - [unclosed\n", "14", "yaml", ""); }
+TEST(ScenarioLoader, MissingFile) {
+  std::string error;
+  EXPECT_FALSE(cfik::cell::load_scenario("/nonexistent/x.yaml", error).has_value());
+  EXPECT_NE(error.find("cannot read"), std::string::npos) << error;
+}

@@ -1,0 +1,41 @@
+// The CANopen bus configuration file (YAML, docs/can-bus.md): per joint the node id, counts per
+// radian, direction, zero offset, limits and PDO numbers; the fixed CSP PDO mapping (checked);
+// heartbeat and timeouts; the drive simulator's parameters. Tool code (yaml-cpp), never in
+// hal/ or firmware/: the loader resolves everything into the master's fixed options.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cfik_hal/canopen/csp_master.hpp"
+
+namespace cfik::bus_config {
+
+struct JointEntry {
+  std::string name;
+  hal::canopen::CspJointConfig config;
+  double max_velocity_rad_s = 0.0;  ///< the simulated drive's limit (0 = none)
+};
+
+struct BusFile {
+  std::string path;
+  std::string interface = "vcan0";
+  std::uint32_t cycle_period_us = 10000;
+  std::uint32_t heartbeat_producer_ms = 100;     ///< the drives' 0x1017
+  std::uint32_t heartbeat_consumer_ms = 500;     ///< the master's 0x1016 (0 = off)
+  std::uint32_t tpdo_timeout_cycles = 3;
+  bool sync_counter = false;
+  double sim_lag_s = 0.02;                       ///< cfik_drive_sim following lag
+  std::vector<JointEntry> joints;
+
+  /// The master's options (joint_count = joints.size()).
+  hal::canopen::CspMasterOptions master_options() const;
+};
+
+/// Loads and validates a bus file. On error: nullopt and "file:line: what" in *error.
+std::optional<BusFile> load_bus_config(const std::string& path, std::string* error);
+/// The same from a string (path only names it in messages).
+std::optional<BusFile> parse_bus_config(const std::string& text, const std::string& path, std::string* error);
+
+}  // namespace cfik::bus_config

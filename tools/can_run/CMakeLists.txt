@@ -1,0 +1,11 @@
+# cfik_can_run: a scenario with one arm on the CANopen CSP master over SocketCAN against
+# cfik_drive_sim (docs/can-bus.md). Needs the cell (CFIK_WIP_CELL for now) and SocketCAN.
+# cfik_cell is defined in tools/cell, added after this folder: link by name, no TARGET check.
+if(NOT CFIK_WIP_CELL OR NOT TARGET cfik_hal_socketcan OR NOT TARGET cfik_can_log)
+  return()
+endif()
+add_executable(cfik_can_run main.cpp)
+target_link_libraries(cfik_can_run PRIVATE cfik_cell cfik_can_log cfik_bus_config cfik_hal_socketcan)
+target_compile_definitions(cfik_can_run PRIVATE CFIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(cfik_can_run PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
+cfik_default_warnings(cfik_can_run)

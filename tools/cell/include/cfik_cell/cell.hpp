@@ -1,0 +1,72 @@
+// A cell of N arms, people and static obstacles in one process, each arm running its control
+// loop on its own loopback bus. The cell is the simulation around the firmware: it moves the
+// people, hands every CFIK arm the others' spheres (with their velocities) as obstacles, and
+// records the ground truth (true joint positions, exact clearance with the dense sphere sets).
+// Not real-time code.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cfik_cell/arm_registry.hpp"
+#include "cfik_cell/paths.hpp"
+#include "cfik_cell/scenario.hpp"
+
+namespace cfik::cell {
+
+struct ArmTraceRow {
+  double t_s = 0.0;
+  std::vector<double> q, q_cmd;
+  double ee_error_m = 0.0;  ///< |p_target(t) - p_E(q(t))|
+  double ee_rot_error_rad = 0.0;
+  std::string status;
+  int iterations = 0;
+  double step_us = 0.0;
+  double max_psi = 0.0;
+  Eigen::Vector3d p_target_W = Eigen::Vector3d::Zero(), p_ee_W = Eigen::Vector3d::Zero();
+};
+
+/// A pair of bodies whose clearance the report tracks.
+struct BodyPair {
+  std::string name;  ///< "right-person", "right-left", "right-table", ...
+  double min_clearance_m = 1e9;
+  double t_min_s = 0.0;
+  int collision_events = 0;  ///< entries into overlap
+  int collision_cycles = 0;
+  bool in_collision = false;
+};
+
+struct RunResult {
+  std::string scenario;
+  bool avoidance = true;
+  double rate_hz = 0.0, duration_s = 0.0;
+  std::vector<std::string> arm_names;
+  std::vector<std::vector<ArmTraceRow>> arm_traces;  ///< [arm][cycle]
+  std::vector<std::string> human_names;
+  std::vector<std::vector<Eigen::Vector3d>> human_placements;  ///< [human][cycle] (x, y, theta)
+  std::vector<BodyPair> pairs;
+  std::vector<double> times;
+  std::vector<std::vector<double>> clearance;  ///< [cycle][pair]
+  int collisions = 0;
+  int limit_violations = 0;
+  int holds = 0;
+  double min_clearance_m = 1e9;
+  double max_ee_error_m = 0.0;
+  double step_us_median = 0.0, step_us_max = 0.0;
+  std::vector<std::string> notes;  ///< scene capacity overflows and the like
+};
+
+/// Gives an arm a joint bus other than the loopback (e.g. CANopen over vcan0); returning null
+/// keeps the loopback bus for that arm. The bus must come back configured and active.
+using BusFactory = std::function<std::unique_ptr<hal::JointBus>(const ArmSpec& arm, const hal::BusConfig& config)>;
+
+/// Runs the whole scenario. `avoidance = false` turns CFIK off for every arm (plain IK).
+/// `progress` (may be empty) is called about every second of simulated time. With a bus
+/// factory, `after_cycle` (may be empty) is called after every cycle (a real bus needs the
+/// cycle's wall-clock pacing, e.g. SYNC and the drives' reply).
+RunResult run_cell(const Scenario& scenario, bool avoidance, const std::function<void(double t_s)>& progress = {},
+                   const BusFactory& bus_factory = {}, const std::function<void(double t_s)>& after_cycle = {});
+
+}  // namespace cfik::cell

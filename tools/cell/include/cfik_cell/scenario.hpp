@@ -1,0 +1,102 @@
+// A scenario as plain data: the cell's arms, people, static obstacles, timing. Loaded from the
+// YAML files in tools/scenarios/ (format: docs/scenario-format.md). All poses are in the cell's
+// world frame W (for the paper's scenarios: Baxter's torso frame). Not real-time code.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace cfik::cell {
+
+struct PoseSpec {
+  Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();  ///< URDF roll-pitch-yaw, rad
+  Eigen::Isometry3d isometry() const;
+};
+
+/// An end-effector waypoint: a pose in W, or a joint configuration whose FK gives the pose.
+struct Waypoint {
+  double t_s = 0.0;
+  std::optional<PoseSpec> pose;
+  std::vector<double> q;  ///< when not empty: the pose is FK(q) of this arm
+};
+
+struct ArmSpec {
+  std::string name;
+  std::string model;            ///< generated model name (baxter_right, baxter_left, iiwa7, iiwa14)
+  std::string avoidance_set;    ///< sphere set the solver uses
+  std::string clearance_set;    ///< sphere set the report measures clearance with (dense)
+  bool cfik = true;             ///< false: plain closed-loop IK (Algorithm 1), as in the paper
+  PoseSpec base;                ///< pose of the model's base frame B in W
+  std::vector<double> start_q;  ///< rad
+  std::vector<Waypoint> path;
+  double lag_s = 0.0;           ///< loopback first-order lag of the simulated joints
+  double max_ee_error_m = 0.05; ///< test bound on the tracking error while not avoiding
+};
+
+struct HumanWaypoint {
+  double t_s = 0.0, x_m = 0.0, y_m = 0.0, theta_rad = 0.0;
+};
+
+struct HumanSpec {
+  std::string name;
+  std::string avoidance_set = "coarse";
+  std::string clearance_set = "detailed";
+  double floor_z_m = -0.93;  ///< the floor in W (Baxter: 0.93 m below the torso frame)
+  double scale = 1.0;        ///< stature / 1.75 m
+  std::vector<HumanWaypoint> path;
+};
+
+struct BoxSpec {
+  std::string name;
+  PoseSpec pose;
+  Eigen::Vector3d half_extents_m = Eigen::Vector3d::Zero();
+};
+
+struct CylinderSpec {
+  std::string name;
+  PoseSpec pose;
+  double radius_m = 0.0, half_length_m = 0.0;
+};
+
+/// A rigid sphere body (Baxter's torso and head) fixed in W.
+struct BodySpec {
+  std::string name;
+  std::string model;   ///< generated body model (baxter_body)
+  std::string set;     ///< its sphere set
+  PoseSpec pose;       ///< pose of the body frame in W
+  /// The report's clearance ignores the arm's clearance-set spheres on links <= this number
+  /// against this body (the arm's own mount: its shoulder spheres touch the torso by
+  /// construction). -1 = ignore none. The solver sees the whole body; pick an avoidance set
+  /// that does not touch it by construction (Baxter: arm_gripper).
+  int ignore_arm_links_upto = -1;
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  double rate_hz = 100.0;
+  double duration_s = 10.0;
+  std::vector<ArmSpec> arms;
+  std::vector<HumanSpec> humans;
+  std::vector<BoxSpec> boxes;
+  std::vector<CylinderSpec> cylinders;
+  std::vector<BodySpec> bodies;
+  // Solver parameter overrides (NaN / -1 = keep the default).
+  double tau_s = 2.0;
+  double gamma = 0.5;
+  double margin_m = 0.0;
+  int track_iterations = -1;
+};
+
+/// Loads and validates a scenario file. On error returns nullopt and sets `error` to
+/// "FILE:LINE: field: what is wrong".
+std::optional<Scenario> load_scenario(const std::string& path, std::string& error);
+
+}  // namespace cfik::cell

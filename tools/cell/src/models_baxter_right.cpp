@@ -1,0 +1,17 @@
+// Registers the generated model baxter_right with the cell.
+#include "cfik/model/baxter_right.hpp"
+#include "model_info.hpp"
+
+namespace cfik::cell {
+
+ArmModelInfo make_baxter_right() {
+  namespace m = ::cfik::model::baxter_right;
+  ArmModelInfo info = chain_info<m::Chain>("baxter_right");
+  info.sets = {CFIK_CELL_SET_VIEW(m, compact), CFIK_CELL_SET_VIEW(m, gripper), CFIK_CELL_SET_VIEW(m, compact_gripper), CFIK_CELL_SET_VIEW(m, arm_gripper),
+               CFIK_CELL_SET_VIEW(m, dense), CFIK_CELL_SET_VIEW(m, dense_gripper)};
+  add_controller<m::Chain, m::spheres_compact::Set>(info);
+  add_controller<m::Chain, m::spheres_arm_gripper::Set>(info);
+  return info;
+}
+
+}  // namespace cfik::cell

@@ -1,0 +1,155 @@
+#include "cfik_cell/report.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace cfik::cell {
+namespace {
+
+bool write_file(const std::string& path, const std::string& text, std::string& error) {
+  std::ofstream f(path);
+  if (!f) {
+    error = "cannot write " + path;
+    return false;
+  }
+  f << text;
+  return static_cast<bool>(f);
+}
+
+std::string num(double v, int precision = 6) {
+  if (!std::isfinite(v)) return "null";
+  std::ostringstream s;
+  s << std::setprecision(precision) << v;
+  return s.str();
+}
+
+std::string fixed(double v, int digits) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+std::string metrics_json(const RunResult& r, const std::string& indent) {
+  std::ostringstream j;
+  j << indent << "\"avoidance\": " << (r.avoidance ? "true" : "false") << ",\n";
+  j << indent << "\"collisions\": " << r.collisions << ",\n";
+  j << indent << "\"limit_violations\": " << r.limit_violations << ",\n";
+  j << indent << "\"min_clearance_m\": " << num(r.min_clearance_m) << ",\n";
+  j << indent << "\"max_ee_error_m\": " << num(r.max_ee_error_m) << ",\n";
+  j << indent << "\"holds\": " << r.holds << ",\n";
+  j << indent << "\"step_us_median\": " << num(r.step_us_median) << ",\n";
+  j << indent << "\"step_us_max\": " << num(r.step_us_max) << ",\n";
+  j << indent << "\"pairs\": [";
+  for (std::size_t i = 0; i < r.pairs.size(); ++i) {
+    const auto& p = r.pairs[i];
+    j << (i ? ", " : "") << "{\"pair\": \"" << p.name << "\", \"min_clearance_m\": " << num(p.min_clearance_m)
+      << ", \"t_min_s\": " << num(p.t_min_s) << ", \"collisions\": " << p.collision_events << "}";
+  }
+  j << "]";
+  return j.str();
+}
+
+}  // namespace
+
+bool write_traces(const RunResult& run, const std::string& dir, std::string& error) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) {
+    error = "cannot create " + dir + ": " + ec.message();
+    return false;
+  }
+  for (std::size_t a = 0; a < run.arm_names.size(); ++a) {
+    std::ostringstream csv;
+    const auto& trace = run.arm_traces[a];
+    const std::size_t dof = trace.empty() ? 0 : trace.front().q.size();
+    csv << "t_s";
+    for (std::size_t j = 0; j < dof; ++j) csv << ",q" << j + 1;
+    for (std::size_t j = 0; j < dof; ++j) csv << ",q_cmd" << j + 1;
+    csv << ",ee_error_m,ee_rot_error_rad,status,iterations,step_us,max_psi,target_x,target_y,target_z,ee_x,ee_y,ee_z\n";
+    for (const auto& r : trace) {
+      csv << fixed(r.t_s, 4);
+      for (double v : r.q) csv << "," << num(v, 9);
+      for (double v : r.q_cmd) csv << "," << num(v, 9);
+      csv << "," << num(r.ee_error_m) << "," << num(r.ee_rot_error_rad) << "," << r.status << "," << r.iterations << ","
+          << num(r.step_us, 4) << "," << num(r.max_psi) << "," << num(r.p_target_W.x()) << "," << num(r.p_target_W.y()) << ","
+          << num(r.p_target_W.z()) << "," << num(r.p_ee_W.x()) << "," << num(r.p_ee_W.y()) << "," << num(r.p_ee_W.z()) << "\n";
+    }
+    if (!write_file(dir + "/" + run.arm_names[a] + ".csv", csv.str(), error)) return false;
+  }
+  std::ostringstream cl;
+  cl << "t_s";
+  for (const auto& p : run.pairs) cl << "," << p.name;
+  cl << "\n";
+  for (std::size_t k = 0; k < run.times.size(); ++k) {
+    cl << fixed(run.times[k], 4);
+    for (double c : run.clearance[k]) cl << "," << num(c);
+    cl << "\n";
+  }
+  if (!write_file(dir + "/clearance.csv", cl.str(), error)) return false;
+  std::ostringstream hu;
+  hu << "t_s,human,x_m,y_m,theta_rad\n";
+  for (std::size_t h = 0; h < run.human_names.size(); ++h) {
+    for (std::size_t k = 0; k < run.human_placements[h].size(); ++k) {
+      const auto& p = run.human_placements[h][k];
+      hu << fixed(run.times[k], 4) << "," << run.human_names[h] << "," << num(p.x()) << "," << num(p.y()) << "," << num(p.z()) << "\n";
+    }
+  }
+  return write_file(dir + "/humans.csv", hu.str(), error);
+}
+
+std::string summary_json(const RunResult& run, const RunResult* off) {
+  std::ostringstream j;
+  j << "{\n  \"scenario\": \"" << run.scenario << "\",\n  \"rate_hz\": " << num(run.rate_hz) << ",\n  \"duration_s\": "
+    << num(run.duration_s) << ",\n  \"arms\": [";
+  for (std::size_t i = 0; i < run.arm_names.size(); ++i) j << (i ? ", " : "") << "\"" << run.arm_names[i] << "\"";
+  j << "],\n" << metrics_json(run, "  ");
+  if (off) j << ",\n  \"no_avoidance\": {\n" << metrics_json(*off, "    ") << "\n  }";
+  j << ",\n  \"notes\": [";
+  for (std::size_t i = 0; i < run.notes.size(); ++i) j << (i ? ", " : "") << "\"" << run.notes[i] << "\"";
+  j << "]\n}\n";
+  return j.str();
+}
+
+std::string summary_markdown(const RunResult& run, const RunResult* off) {
+  std::ostringstream m;
+  m << "# " << run.scenario << "\n\n";
+  m << run.arm_names.size() << " arm(s), " << num(run.duration_s) << " s at " << num(run.rate_hz) << " Hz, loopback HAL. "
+    << "Clearance is the exact distance between the dense sphere sets (and the static shapes), "
+    << "sampled every control cycle, computed independently of the solver's psi.\n\n";
+  m << "| metric | " << (run.avoidance ? "CFIK on" : "CFIK off") << (off ? " | CFIK off (same scenario)" : "") << " |\n";
+  m << "|---|---|" << (off ? "---|" : "") << "\n";
+  auto row = [&](const std::string& name, auto get) {
+    m << "| " << name << " | " << get(run) << (off ? " | " + get(*off) : std::string()) << " |\n";
+  };
+  row("collisions (must be 0)", [](const RunResult& r) { return std::to_string(r.collisions); });
+  row("minimum clearance (m)", [](const RunResult& r) { return fixed(r.min_clearance_m, 4); });
+  row("worst end-effector error (m)", [](const RunResult& r) { return fixed(r.max_ee_error_m, 4); });
+  row("limit violations (must be 0)", [](const RunResult& r) { return std::to_string(r.limit_violations); });
+  row("holds (cycles)", [](const RunResult& r) { return std::to_string(r.holds); });
+  row("step time median (us)", [](const RunResult& r) { return fixed(r.step_us_median, 1); });
+  row("step time max (us)", [](const RunResult& r) { return fixed(r.step_us_max, 1); });
+  m << "\n## Clearance per pair\n\n| pair | min clearance (m) | at t (s) | collisions |" << (off ? " min clearance, CFIK off (m) | collisions, CFIK off |" : "")
+    << "\n|---|---|---|---|" << (off ? "---|---|" : "") << "\n";
+  for (std::size_t i = 0; i < run.pairs.size(); ++i) {
+    const auto& p = run.pairs[i];
+    m << "| " << p.name << " | " << fixed(p.min_clearance_m, 4) << " | " << fixed(p.t_min_s, 2) << " | " << p.collision_events << " |";
+    if (off) m << " " << fixed(off->pairs[i].min_clearance_m, 4) << " | " << off->pairs[i].collision_events << " |";
+    m << "\n";
+  }
+  m << "\nStep time is the control cycle's own work (read, CFIK track, write) on this machine, wall clock: "
+    << "a figure, not a bound (see docs/timing.md).\n";
+  for (const auto& n : run.notes) m << "\nNote: " << n << "\n";
+  m << "\nPlots: joints_<arm>.png, clearance.png, ee_error.png, top_view.png.\n";
+  return m.str();
+}
+
+bool write_summary(const RunResult& run, const RunResult* off, const std::string& dir, std::string& error) {
+  return write_file(dir + "/summary.json", summary_json(run, off), error) &&
+         write_file(dir + "/summary.md", summary_markdown(run, off), error);
+}
+
+}  // namespace cfik::cell

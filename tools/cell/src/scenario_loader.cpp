@@ -1,0 +1,258 @@
+// Scenario YAML -> Scenario, with "FILE:LINE: field: message" errors. yaml-cpp throws; every
+// exception stops here and becomes an error string.
+#include <cmath>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include <yaml-cpp/yaml.h>
+
+#include "cfik_cell/arm_registry.hpp"
+#include "cfik_cell/scenario.hpp"
+
+namespace cfik::cell {
+namespace {
+
+struct LoadError : std::runtime_error {
+  LoadError(int line_, std::string field_, const std::string& what)
+      : std::runtime_error(what), line(line_), field(std::move(field_)) {}
+  int line;
+  std::string field;
+};
+
+int line_of(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
+
+[[noreturn]] void fail(const YAML::Node& n, const std::string& field, const std::string& what) {
+  throw LoadError(line_of(n), field, what);
+}
+
+YAML::Node need(const YAML::Node& parent, const char* key, const std::string& field) {
+  if (!parent.IsMap()) fail(parent, field, "expected a mapping");
+  YAML::Node n = parent[key];
+  if (!n) fail(parent, field + "." + key, "missing required field");
+  return n;
+}
+
+double number(const YAML::Node& n, const std::string& field) {
+  if (!n.IsScalar()) fail(n, field, "expected a number");
+  double v = 0.0;
+  try {
+    v = n.as<double>();
+  } catch (const YAML::Exception&) {
+    fail(n, field, "expected a number, got '" + n.Scalar() + "'");
+  }
+  if (!std::isfinite(v)) fail(n, field, "expected a finite number");
+  return v;
+}
+
+double number_or(const YAML::Node& parent, const char* key, double fallback, const std::string& field) {
+  YAML::Node n = parent[key];
+  return n ? number(n, field + "." + key) : fallback;
+}
+
+std::string text(const YAML::Node& n, const std::string& field) {
+  if (!n.IsScalar()) fail(n, field, "expected text");
+  return n.Scalar();
+}
+
+std::vector<double> numbers(const YAML::Node& n, const std::string& field, std::size_t length) {
+  if (!n.IsSequence()) fail(n, field, "expected a list");
+  if (length != 0 && n.size() != length) {
+    fail(n, field, "expected " + std::to_string(length) + " entries, got " + std::to_string(n.size()));
+  }
+  std::vector<double> out;
+  for (std::size_t i = 0; i < n.size(); ++i) out.push_back(number(n[i], field + "[" + std::to_string(i) + "]"));
+  return out;
+}
+
+Eigen::Vector3d vec3(const YAML::Node& n, const std::string& field) {
+  const std::vector<double> v = numbers(n, field, 3);
+  return {v[0], v[1], v[2]};
+}
+
+PoseSpec pose(const YAML::Node& n, const std::string& field) {
+  if (!n.IsMap()) fail(n, field, "expected a mapping {xyz: [..], rpy: [..]}");
+  PoseSpec p;
+  if (n["xyz"]) p.xyz = vec3(n["xyz"], field + ".xyz");
+  if (n["rpy"]) p.rpy = vec3(n["rpy"], field + ".rpy");
+  return p;
+}
+
+void check_times(const YAML::Node& list, const std::vector<double>& times, const std::string& field) {
+  for (std::size_t i = 1; i < times.size(); ++i) {
+    if (!(times[i] > times[i - 1])) fail(list[i], field + "[" + std::to_string(i) + "].t", "waypoint times must increase");
+  }
+}
+
+ArmSpec arm(const YAML::Node& n, const std::string& field) {
+  ArmSpec a;
+  a.name = text(need(n, "name", field), field + ".name");
+  a.model = text(need(n, "model", field), field + ".model");
+  const ArmModelInfo* info = find_arm_model(a.model);
+  if (info == nullptr) fail(n["model"], field + ".model", "unknown arm model '" + a.model + "' (" + arm_model_names() + ")");
+  a.avoidance_set = text(need(n, "avoidance_set", field), field + ".avoidance_set");
+  if (!info->has_avoidance_set(a.avoidance_set)) {
+    fail(n["avoidance_set"], field + ".avoidance_set", "model " + a.model + " has no avoidance set '" + a.avoidance_set + "' (" + info->avoidance_set_names() + ")");
+  }
+  a.clearance_set = text(need(n, "clearance_set", field), field + ".clearance_set");
+  if (info->find_sphere_set(a.clearance_set) == nullptr) {
+    fail(n["clearance_set"], field + ".clearance_set", "model " + a.model + " has no sphere set '" + a.clearance_set + "'");
+  }
+  const std::string mode = text(need(n, "mode", field), field + ".mode");
+  if (mode != "cfik" && mode != "plain") fail(n["mode"], field + ".mode", "expected 'cfik' or 'plain', got '" + mode + "'");
+  a.cfik = mode == "cfik";
+  if (n["base"]) a.base = pose(n["base"], field + ".base");
+  a.start_q = numbers(need(n, "start_q", field), field + ".start_q", static_cast<std::size_t>(info->dof));
+  for (int j = 0; j < info->dof; ++j) {
+    const auto uj = static_cast<std::size_t>(j);
+    if (a.start_q[uj] < info->q_min[uj] || a.start_q[uj] > info->q_max[uj]) {
+      fail(n["start_q"][uj], field + ".start_q[" + std::to_string(j) + "]", "outside the joint limits");
+    }
+  }
+  a.lag_s = number_or(n, "lag_s", 0.0, field);
+  if (a.lag_s < 0) fail(n["lag_s"], field + ".lag_s", "must be >= 0");
+  a.max_ee_error_m = number_or(n, "max_ee_error_m", a.max_ee_error_m, field);
+  const YAML::Node path = need(n, "path", field);
+  if (!path.IsSequence() || path.size() == 0) fail(path, field + ".path", "expected a non-empty list of waypoints");
+  std::vector<double> times;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const std::string wf = field + ".path[" + std::to_string(i) + "]";
+    Waypoint w;
+    w.t_s = number(need(path[i], "t", wf), wf + ".t");
+    if (path[i]["q"]) {
+      w.q = numbers(path[i]["q"], wf + ".q", static_cast<std::size_t>(info->dof));
+    } else if (path[i]["xyz"]) {
+      w.pose = pose(path[i], wf);
+    } else {
+      fail(path[i], wf, "a waypoint needs either q: [...] or xyz: [...] (with optional rpy)");
+    }
+    times.push_back(w.t_s);
+    a.path.push_back(w);
+  }
+  check_times(path, times, field + ".path");
+  return a;
+}
+
+HumanSpec human(const YAML::Node& n, const std::string& field) {
+  HumanSpec h;
+  h.name = text(need(n, "name", field), field + ".name");
+  if (n["avoidance_set"]) h.avoidance_set = text(n["avoidance_set"], field + ".avoidance_set");
+  if (n["clearance_set"]) h.clearance_set = text(n["clearance_set"], field + ".clearance_set");
+  for (const std::string* s : {&h.avoidance_set, &h.clearance_set}) {
+    if (*s != "coarse" && *s != "detailed") fail(n, field, "human sphere sets are 'coarse' or 'detailed', got '" + *s + "'");
+  }
+  h.floor_z_m = number_or(n, "floor_z", h.floor_z_m, field);
+  h.scale = number_or(n, "scale", 1.0, field);
+  if (!(h.scale > 0.3 && h.scale < 2.0)) fail(n["scale"], field + ".scale", "must be in (0.3, 2)");
+  const YAML::Node path = need(n, "path", field);
+  if (!path.IsSequence() || path.size() == 0) fail(path, field + ".path", "expected a non-empty list of waypoints");
+  std::vector<double> times;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const std::string wf = field + ".path[" + std::to_string(i) + "]";
+    HumanWaypoint w;
+    w.t_s = number(need(path[i], "t", wf), wf + ".t");
+    w.x_m = number(need(path[i], "x", wf), wf + ".x");
+    w.y_m = number(need(path[i], "y", wf), wf + ".y");
+    w.theta_rad = number(need(path[i], "theta", wf), wf + ".theta");
+    times.push_back(w.t_s);
+    h.path.push_back(w);
+  }
+  check_times(path, times, field + ".path");
+  return h;
+}
+
+Scenario scenario(const YAML::Node& root) {
+  Scenario s;
+  if (!root.IsMap()) fail(root, "file", "expected a mapping at the top level");
+  s.name = text(need(root, "name", ""), "name");
+  if (root["description"]) s.description = text(root["description"], "description");
+  s.rate_hz = number(need(root, "rate_hz", ""), "rate_hz");
+  if (!(s.rate_hz >= 1.0 && s.rate_hz <= 10000.0)) fail(root["rate_hz"], "rate_hz", "must be in [1, 10000]");
+  s.duration_s = number(need(root, "duration_s", ""), "duration_s");
+  if (!(s.duration_s > 0.0)) fail(root["duration_s"], "duration_s", "must be > 0");
+  if (YAML::Node p = root["solver"]) {
+    s.tau_s = number_or(p, "tau_s", s.tau_s, "solver");
+    s.gamma = number_or(p, "gamma", s.gamma, "solver");
+    s.margin_m = number_or(p, "margin_m", s.margin_m, "solver");
+    s.track_iterations = static_cast<int>(number_or(p, "track_iterations", -1, "solver"));
+    if (!(s.tau_s > 0)) fail(p["tau_s"], "solver.tau_s", "must be > 0");
+  }
+  const YAML::Node arms = need(root, "arms", "");
+  if (!arms.IsSequence() || arms.size() == 0) fail(arms, "arms", "expected a non-empty list");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < arms.size(); ++i) {
+    s.arms.push_back(arm(arms[i], "arms[" + std::to_string(i) + "]"));
+    if (!names.insert(s.arms.back().name).second) fail(arms[i], "arms[" + std::to_string(i) + "].name", "duplicate name");
+  }
+  if (YAML::Node humans = root["humans"]) {
+    for (std::size_t i = 0; i < humans.size(); ++i) s.humans.push_back(human(humans[i], "humans[" + std::to_string(i) + "]"));
+  }
+  if (YAML::Node st = root["static"]) {
+    if (YAML::Node boxes = st["boxes"]) {
+      for (std::size_t i = 0; i < boxes.size(); ++i) {
+        const std::string f = "static.boxes[" + std::to_string(i) + "]";
+        BoxSpec b;
+        b.name = text(need(boxes[i], "name", f), f + ".name");
+        b.pose = pose(need(boxes[i], "pose", f), f + ".pose");
+        b.half_extents_m = vec3(need(boxes[i], "half_extents", f), f + ".half_extents");
+        if (b.half_extents_m.minCoeff() <= 0) fail(boxes[i]["half_extents"], f + ".half_extents", "must be > 0");
+        s.boxes.push_back(b);
+      }
+    }
+    if (YAML::Node cyl = st["cylinders"]) {
+      for (std::size_t i = 0; i < cyl.size(); ++i) {
+        const std::string f = "static.cylinders[" + std::to_string(i) + "]";
+        CylinderSpec c;
+        c.name = text(need(cyl[i], "name", f), f + ".name");
+        c.pose = pose(need(cyl[i], "pose", f), f + ".pose");
+        c.radius_m = number(need(cyl[i], "radius", f), f + ".radius");
+        c.half_length_m = number(need(cyl[i], "half_length", f), f + ".half_length");
+        if (c.radius_m <= 0 || c.half_length_m <= 0) fail(cyl[i], f, "radius and half_length must be > 0");
+        s.cylinders.push_back(c);
+      }
+    }
+    if (YAML::Node bodies = st["bodies"]) {
+      for (std::size_t i = 0; i < bodies.size(); ++i) {
+        const std::string f = "static.bodies[" + std::to_string(i) + "]";
+        BodySpec b;
+        b.name = text(need(bodies[i], "name", f), f + ".name");
+        b.model = text(need(bodies[i], "model", f), f + ".model");
+        b.set = text(need(bodies[i], "set", f), f + ".set");
+        if (find_body_set(b.model, b.set) == nullptr) fail(bodies[i], f, "unknown body model/set '" + b.model + "/" + b.set + "'");
+        if (bodies[i]["pose"]) b.pose = pose(bodies[i]["pose"], f + ".pose");
+        b.ignore_arm_links_upto = static_cast<int>(number_or(bodies[i], "ignore_arm_links_upto", -1, f));
+        s.bodies.push_back(b);
+      }
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+Eigen::Isometry3d PoseSpec::isometry() const {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  X.translation() = xyz;
+  return X;
+}
+
+std::optional<Scenario> load_scenario(const std::string& path, std::string& error) {
+  try {
+    const YAML::Node root = YAML::LoadFile(path);
+    return scenario(root);
+  } catch (const LoadError& e) {
+    error = path + ":" + std::to_string(e.line) + ": " + e.field + ": " + e.what();
+  } catch (const YAML::BadFile&) {
+    error = path + ": cannot read the file";
+  } catch (const YAML::ParserException& e) {
+    error = path + ":" + std::to_string(e.mark.line + 1) + ": yaml: " + e.msg;
+  } catch (const YAML::Exception& e) {
+    error = path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg;
+  }
+  return std::nullopt;
+}
+
+}  // namespace cfik::cell

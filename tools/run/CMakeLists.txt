@@ -1,0 +1,5 @@
+add_executable(cfik_run main.cpp)
+target_link_libraries(cfik_run PRIVATE cfik_cell)
+target_compile_definitions(cfik_run PRIVATE CFIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(cfik_run PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
+cfik_default_warnings(cfik_run)

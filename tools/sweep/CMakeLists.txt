@@ -1,0 +1,5 @@
+find_package(Threads REQUIRED)
+add_executable(cfik_sweep main.cpp)
+target_link_libraries(cfik_sweep PRIVATE cfik_cell Threads::Threads)
+set_target_properties(cfik_sweep PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
+cfik_default_warnings(cfik_sweep)

@@ -1,0 +1,178 @@
+// cfik_sweep SCENARIO --runs N --seed S --out DIR [--rate HZ] [--threads T]
+// Runs a scenario many times with randomized people (path offset, walking speed, start time,
+// body size) and randomized timing of the plain-IK arms, and reports collisions (target 0),
+// safe holds and the tracking-error distribution. Every run is reproducible from (seed, index):
+// DIR/runs.csv lists each run's draws and results; DIR/summary.json the totals.
+// Exit status: 0 no collision and no limit violation, 1 otherwise, 2 bad arguments.
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "cfik_cell/cell.hpp"
+#include "cfik_cell/scenario.hpp"
+
+namespace {
+
+/// splitmix64: the same draws on every platform and standard library.
+struct Rng {
+  std::uint64_t s;
+  std::uint64_t next() {
+    std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+  double uniform(double lo, double hi) { return lo + (hi - lo) * static_cast<double>(next() >> 11) * 0x1.0p-53; }
+};
+
+struct Draw {
+  double dx_m = 0, dy_m = 0, speed = 1, shift_s = 0, scale = 1, arm_time_scale = 1, arm_shift_s = 0;
+};
+
+struct Outcome {
+  Draw draw;
+  int collisions = 0, limit_violations = 0, holds = 0;
+  double min_clearance_m = 0, max_ee_error_m = 0, step_us_median = 0;
+};
+
+cfik::cell::Scenario randomized(const cfik::cell::Scenario& base, const Draw& d, double rate_hz) {
+  cfik::cell::Scenario s = base;
+  s.rate_hz = rate_hz;
+  for (auto& h : s.humans) {
+    h.scale = d.scale;
+    for (auto& w : h.path) {
+      w.x_m += d.dx_m;
+      w.y_m += d.dy_m;
+      w.t_s = w.t_s / d.speed + d.shift_s;
+    }
+  }
+  for (auto& a : s.arms) {
+    if (a.cfik) continue;  // the CFIK arms keep their task; the others move at other times
+    for (auto& w : a.path) w.t_s = w.t_s * d.arm_time_scale + d.arm_shift_s;
+    if (!a.path.empty() && a.path.front().t_s < 0) {
+      const double lead = -a.path.front().t_s;
+      for (auto& w : a.path) w.t_s += lead;
+    }
+  }
+  return s;
+}
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const auto i = static_cast<std::size_t>(std::round(p * static_cast<double>(v.size() - 1)));
+  return v[i];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string scenario_path, out;
+  long runs = 0;
+  std::uint64_t seed = 1;
+  double rate_hz = 0;
+  unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
+    if (a == "--runs") runs = std::atol(value().c_str());
+    else if (a == "--seed") seed = std::strtoull(value().c_str(), nullptr, 10);
+    else if (a == "--out") out = value();
+    else if (a == "--rate") rate_hz = std::atof(value().c_str());
+    else if (a == "--threads") threads = static_cast<unsigned>(std::max(1, std::atoi(value().c_str())));
+    else if (!a.empty() && a[0] != '-' && scenario_path.empty()) scenario_path = a;
+    else {
+      std::cerr << "usage: cfik_sweep SCENARIO.yaml --runs N --seed S --out DIR [--rate HZ] [--threads T]\n";
+      return 2;
+    }
+  }
+  if (scenario_path.empty() || out.empty() || runs <= 0) {
+    std::cerr << "usage: cfik_sweep SCENARIO.yaml --runs N --seed S --out DIR [--rate HZ] [--threads T]\n";
+    return 2;
+  }
+  std::string error;
+  const auto base = cfik::cell::load_scenario(scenario_path, error);
+  if (!base) {
+    std::cerr << "cfik_sweep: " << error << "\n";
+    return 2;
+  }
+  if (rate_hz <= 0) rate_hz = base->rate_hz;
+
+  std::vector<Outcome> outcomes(static_cast<std::size_t>(runs));
+  for (long r = 0; r < runs; ++r) {
+    Rng rng{seed * 0x100000001B3ull + static_cast<std::uint64_t>(r)};
+    Draw& d = outcomes[static_cast<std::size_t>(r)].draw;
+    d.dx_m = rng.uniform(-0.3, 0.3);
+    d.dy_m = rng.uniform(-0.3, 0.3);
+    d.speed = rng.uniform(0.6, 1.6);
+    d.shift_s = rng.uniform(-1.5, 1.5);
+    d.scale = rng.uniform(0.9, 1.1);
+    d.arm_time_scale = rng.uniform(0.8, 1.25);
+    d.arm_shift_s = rng.uniform(-1.0, 1.0);
+  }
+  std::atomic<long> next{0}, done{0};
+  std::mutex print;
+  auto worker = [&]() {
+    for (long r = next++; r < runs; r = next++) {
+      Outcome& o = outcomes[static_cast<std::size_t>(r)];
+      const cfik::cell::RunResult res = cfik::cell::run_cell(randomized(*base, o.draw, rate_hz), true);
+      o.collisions = res.collisions;
+      o.limit_violations = res.limit_violations;
+      o.holds = res.holds;
+      o.min_clearance_m = res.min_clearance_m;
+      o.max_ee_error_m = res.max_ee_error_m;
+      o.step_us_median = res.step_us_median;
+      const long n = ++done;
+      if (n % 25 == 0 || n == runs) {
+        std::lock_guard<std::mutex> lock(print);
+        std::fprintf(stderr, "\r[%s sweep] %ld / %ld runs", base->name.c_str(), n, runs);
+        std::fflush(stderr);
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  std::fprintf(stderr, "\n");
+
+  std::filesystem::create_directories(out);
+  std::ofstream csv(out + "/runs.csv");
+  csv << "run,dx_m,dy_m,speed,shift_s,scale,arm_time_scale,arm_shift_s,collisions,limit_violations,holds,min_clearance_m,max_ee_error_m,step_us_median\n";
+  int collisions = 0, violations = 0, holds = 0, runs_with_holds = 0;
+  std::vector<double> ee, clearance;
+  std::vector<long> colliding;
+  for (long r = 0; r < runs; ++r) {
+    const Outcome& o = outcomes[static_cast<std::size_t>(r)];
+    csv << r << "," << o.draw.dx_m << "," << o.draw.dy_m << "," << o.draw.speed << "," << o.draw.shift_s << "," << o.draw.scale << ","
+        << o.draw.arm_time_scale << "," << o.draw.arm_shift_s << "," << o.collisions << "," << o.limit_violations << "," << o.holds << ","
+        << o.min_clearance_m << "," << o.max_ee_error_m << "," << o.step_us_median << "\n";
+    collisions += o.collisions;
+    violations += o.limit_violations;
+    holds += o.holds;
+    runs_with_holds += o.holds > 0 ? 1 : 0;
+    ee.push_back(o.max_ee_error_m);
+    clearance.push_back(o.min_clearance_m);
+    if (o.collisions > 0) colliding.push_back(r);
+  }
+  std::ostringstream j;
+  j << "{\n  \"scenario\": \"" << base->name << "\",\n  \"runs\": " << runs << ",\n  \"seed\": " << seed << ",\n  \"rate_hz\": " << rate_hz
+    << ",\n  \"collisions\": " << collisions << ",\n  \"runs_with_collision\": " << colliding.size() << ",\n  \"limit_violations\": " << violations
+    << ",\n  \"holds\": " << holds << ",\n  \"runs_with_holds\": " << runs_with_holds << ",\n  \"min_clearance_m\": " << percentile(clearance, 0.0)
+    << ",\n  \"max_ee_error_m\": {\"p50\": " << percentile(ee, 0.5) << ", \"p90\": " << percentile(ee, 0.9) << ", \"p99\": " << percentile(ee, 0.99)
+    << ", \"max\": " << percentile(ee, 1.0) << "},\n  \"colliding_runs\": [";
+  for (std::size_t i = 0; i < colliding.size() && i < 50; ++i) j << (i ? ", " : "") << colliding[i];
+  j << "]\n}\n";
+  std::ofstream(out + "/summary.json") << j.str();
+  std::cout << j.str();
+  return (collisions == 0 && violations == 0) ? 0 : 1;
+}
