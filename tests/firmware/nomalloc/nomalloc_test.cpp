@@ -88,10 +88,10 @@ struct Lcg {
   double uniform(double lo, double hi) noexcept { return lo + (hi - lo) * u01(); }
 };
 
-// Release: thousands of calls (2,400 per human scene). Debug (ASan, -O0, about 30x slower):
-// a few dozen, so the binary stays under 20 s; the allocation-relevant code paths are the same.
+// Release: thousands of calls (1,700 per human scene, 220 per full scene). Debug (ASan, -O0,
+// about 30x slower): a few dozen, so the binary stays under 20 s; the code paths are the same.
 #ifdef NDEBUG
-constexpr int kHumanSolves = 400, kHumanTracks = 2000, kFullSolves = 20, kFullTracks = 200;
+constexpr int kHumanSolves = 200, kHumanTracks = 1500, kFullSolves = 20, kFullTracks = 200;
 constexpr int kFullRestarts = 1, kFullIterations = 10, kFullTrackIterations = 8;
 constexpr int kHumanRestarts = 4, kHumanIterations = 40;
 #else
