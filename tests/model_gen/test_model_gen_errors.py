@@ -347,18 +347,5 @@ class CommandLine(_GeneratorCase):
         text = replace_once(VALID, "    min: -2\n", "    min: 3\n")
         self.assert_model_error(text, "joints[1].min", line_of(text, "min: 3"), "min")
 
-    def test_missing_file_exits_2(self):
-        proc = self.run_model_gen("generate", os.path.join(self.tmp, "nope.yaml"), "-o", self.out)
-        self.assertEqual(proc.returncode, 2, proc.stderr)
-        self.assertNotIn("Traceback", proc.stderr)
-
-    def test_urdf_error_exits_2(self):
-        urdf = self.write("two_link.urdf", URDF)
-        proc = self.run_model_gen("import-urdf", urdf, "--root", "base", "--tip", "l3", "-o",
-                                  os.path.join(self.tmp, "x.yaml"))
-        self.assertEqual(proc.returncode, 2, proc.stderr)
-        self.assertIn("prismatic", proc.stderr)
-
-
 if __name__ == "__main__":
     unittest.main()

@@ -1,0 +1,167 @@
+// Property tests over random scenes (moving spheres, static boxes and cylinders near the arm):
+// outputs always inside the position limits; track never exceeds the velocity limits over dt;
+// hold returns q_now; and when track reports a collision-free step (converged / off_target), a
+// brute-force check of the exact geometry over the step (the arm moving linearly in joint space
+// from q_now to q_cmd, the obstacles keeping their velocity) finds no overlap.
+#include <gtest/gtest.h>
+
+#include "cfik/scene.hpp"
+#include "solver_testing.hpp"
+
+namespace {
+
+using namespace cfik_test;
+
+template <class Arm>
+class Property : public ::testing::Test {};
+using Arms = ::testing::Types<BaxterD, BaxterF, IiwaD, IiwaF>;
+TYPED_TEST_SUITE(Property, Arms);
+
+double box_signed_distance(const Eigen::Vector3d& p_B, const Eigen::Matrix3d& R_BO, const Eigen::Vector3d& p_BO,
+                           const Eigen::Vector3d& h) {
+  const Eigen::Vector3d d = (R_BO.transpose() * (p_B - p_BO)).cwiseAbs() - h;
+  return d.cwiseMax(0.0).norm() + std::min(d.maxCoeff(), 0.0);
+}
+
+double cylinder_signed_distance(const Eigen::Vector3d& p_B, const Eigen::Matrix3d& R_BO, const Eigen::Vector3d& p_BO,
+                                double radius, double half_length) {
+  const Eigen::Vector3d x = R_BO.transpose() * (p_B - p_BO);
+  const Eigen::Vector2d d(std::hypot(x.x(), x.y()) - radius, std::abs(x.z()) - half_length);
+  return d.cwiseMax(0.0).norm() + std::min(d.maxCoeff(), 0.0);
+}
+
+template <class Arm, class Q>
+Eigen::Matrix<double, 3, Arm::Spheres::kSpheres> centres_at(const Q& q) {
+  using Chain = typename Arm::Chain;
+  Eigen::Matrix<double, Chain::kDof, 1> qd;
+  for (int i = 0; i < Chain::kDof; ++i) qd[i] = static_cast<double>(q[i]);
+  typename Chain::template Frames<double> f;
+  Chain::link_frames(qd, f);
+  Eigen::Matrix<double, 3, Arm::Spheres::kSpheres> c;
+  Arm::Spheres::centres(f, c);
+  return c;
+}
+
+TYPED_TEST(Property, RandomScenes) {
+  using Arm = TypeParam;
+  using S = typename Arm::S;
+  using Chain = typename Arm::Chain;
+  using Spheres = typename Arm::Spheres;
+  using Sv = cfik::Solver<Chain, Spheres, S>;
+  using Q = typename Sv::JointVector;
+  constexpr int M = Spheres::kSpheres;
+  Sv solver;
+  cfik::Rng rng(77);
+  int counts[6] = {};
+  for (int t = 0; t < kPropertyScenes; ++t) {
+    const Q q_now = random_q<Arm>(rng, 0.02);
+    const Q q_goal = random_q<Arm>(rng, 0.02);
+    auto target = target_of<Arm>(rng.uniform() < 0.5 ? q_goal : q_now);
+    if (rng.uniform() < 0.3) target.mode = cfik::TaskMode::position;
+    const double dts[3] = {0.002, 0.01, 0.05};
+    const S dt = static_cast<S>(dts[static_cast<int>(rng.uniform(0, 3 - 1e-9))]);
+    const auto c0 = centres_at<Arm>(q_now);
+    cfik::Scene<S> scene;
+    const int n_spheres = static_cast<int>(rng.uniform(0, 7));
+    for (int k = 0; k < n_spheres; ++k) {
+      const int m = static_cast<int>(rng.uniform(0, M - 1e-9));
+      const Eigen::Vector3d dir = Eigen::Vector3d(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)).normalized();
+      cfik::SphereObstacle<S> o;
+      const double r = rng.uniform(0.03, 0.2);
+      o.radius_m = static_cast<S>(r);
+      o.p_B = (c0.col(m) + dir * (Spheres::kRadius[std::size_t(m)] + r + rng.uniform(-0.05, 0.5))).template cast<S>();
+      o.v_B = (-dir * rng.uniform(0.0, 1.0) + Eigen::Vector3d(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3)))
+                  .template cast<S>();
+      ASSERT_EQ(scene.add_sphere(o), cfik::AddResult::ok);
+    }
+    if (rng.uniform() < 0.5) {
+      const int m = static_cast<int>(rng.uniform(0, M - 1e-9));
+      cfik::BoxObstacle<S> b;
+      b.X_BO.R = Eigen::AngleAxisd(rng.uniform(-3, 3), Eigen::Vector3d(rng.uniform(-1, 1), rng.uniform(-1, 1), 1).normalized())
+                     .toRotationMatrix()
+                     .template cast<S>();
+      b.half_extents_m = Eigen::Vector3d(rng.uniform(0.02, 0.3), rng.uniform(0.02, 0.3), rng.uniform(0.02, 0.3)).template cast<S>();
+      const Eigen::Vector3d dir = Eigen::Vector3d(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)).normalized();
+      b.X_BO.p = (c0.col(m) + dir * (Spheres::kRadius[std::size_t(m)] + rng.uniform(0.0, 0.5) +
+                                      static_cast<double>(b.half_extents_m.maxCoeff())))
+                     .template cast<S>();
+      ASSERT_EQ(scene.add_box(b), cfik::AddResult::ok);
+    }
+    if (rng.uniform() < 0.3) {
+      const int m = static_cast<int>(rng.uniform(0, M - 1e-9));
+      cfik::CylinderObstacle<S> cy;
+      cy.X_BO.R = Eigen::AngleAxisd(rng.uniform(-3, 3), Eigen::Vector3d(1, rng.uniform(-1, 1), rng.uniform(-1, 1)).normalized())
+                      .toRotationMatrix()
+                      .template cast<S>();
+      cy.radius_m = static_cast<S>(rng.uniform(0.02, 0.15));
+      cy.half_length_m = static_cast<S>(rng.uniform(0.05, 0.4));
+      const Eigen::Vector3d dir = Eigen::Vector3d(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)).normalized();
+      cy.X_BO.p = (c0.col(m) + dir * (Spheres::kRadius[std::size_t(m)] + static_cast<double>(cy.radius_m) +
+                                       rng.uniform(0.0, 0.4)))
+                      .template cast<S>();
+      ASSERT_EQ(scene.add_cylinder(cy), cfik::AddResult::ok);
+    }
+
+    // solve: always inside the limits.
+    Q q_solved;
+    const auto rs = solver.solve(target, q_now, scene, q_solved);
+    ASSERT_NE(rs.status, cfik::Status::invalid_input);
+    ASSERT_TRUE(inside_limits(q_solved, Chain::kQMin, Chain::kQMax)) << "scene " << t;
+
+    Q q_cmd;
+    const auto r = solver.track(target, q_now, scene, dt, q_cmd);
+    ASSERT_NE(r.status, cfik::Status::invalid_input);
+    counts[static_cast<int>(r.status)]++;
+    ASSERT_TRUE(inside_limits(q_cmd, Chain::kQMin, Chain::kQMax)) << "scene " << t;
+    for (int i = 0; i < Chain::kDof; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      ASSERT_LE(std::abs(static_cast<double>(q_cmd[i]) - static_cast<double>(q_now[i])),
+                Chain::kVMax[k] * static_cast<double>(dt) + 1e-12)
+          << "scene " << t << " joint " << i;
+    }
+    if (r.status == cfik::Status::hold) EXPECT_EQ(q_cmd, q_now);
+    if (r.status != cfik::Status::converged && r.status != cfik::Status::off_target) continue;
+    // Brute force over the step. At the end of the step the positions are exactly the solver's;
+    // in between, the joint-space path differs from the straight Cartesian segment the solver
+    // checks by at most ~L dq^2 / 8 (< 1e-4 m here): that is the tolerance inside the step.
+    const double dtd = static_cast<double>(dt);
+    const double end_tol = sizeof(S) == 8 ? 1e-9 : 2e-6;
+    for (int j = 0; j <= 20; ++j) {
+      const double s = j / 20.0;
+      Eigen::Matrix<double, Chain::kDof, 1> qs;
+      for (int i = 0; i < Chain::kDof; ++i) {
+        qs[i] = static_cast<double>(q_now[i]) + s * (static_cast<double>(q_cmd[i]) - static_cast<double>(q_now[i]));
+      }
+      const auto c = centres_at<Arm>(qs);
+      const double tol = j == 20 ? end_tol : 1e-4;
+      for (int m = 0; m < M; ++m) {
+        const double r_m = Spheres::kRadius[std::size_t(m)];
+        for (int i = 0; i < scene.sphere_count(); ++i) {
+          const auto& o = scene.sphere(i);
+          const Eigen::Vector3d p_A = o.p_B.template cast<double>() + s * dtd * o.v_B.template cast<double>();
+          ASSERT_GE((c.col(m) - p_A).norm(), r_m + static_cast<double>(o.radius_m) - tol)
+              << "scene " << t << " s " << s << " sphere " << m << " obstacle " << i << " " << cfik::to_string(r.status);
+        }
+        for (int i = 0; i < scene.box_count(); ++i) {
+          const auto& b = scene.box(i);
+          ASSERT_GE(box_signed_distance(c.col(m), b.X_BO.R.template cast<double>(), b.X_BO.p.template cast<double>(),
+                                        b.half_extents_m.template cast<double>()),
+                    r_m - tol)
+              << "scene " << t << " s " << s << " sphere " << m << " box";
+        }
+        for (int i = 0; i < scene.cylinder_count(); ++i) {
+          const auto& cy = scene.cylinder(i);
+          ASSERT_GE(cylinder_signed_distance(c.col(m), cy.X_BO.R.template cast<double>(), cy.X_BO.p.template cast<double>(),
+                                             static_cast<double>(cy.radius_m), static_cast<double>(cy.half_length_m)),
+                    r_m - tol)
+              << "scene " << t << " s " << s << " sphere " << m << " cylinder";
+        }
+      }
+    }
+  }
+  // The scenes exercise every outcome of track.
+  EXPECT_GT(counts[static_cast<int>(cfik::Status::off_target)], 0);
+  EXPECT_GT(counts[static_cast<int>(cfik::Status::evading)] + counts[static_cast<int>(cfik::Status::hold)], 0);
+}
+
+}  // namespace
