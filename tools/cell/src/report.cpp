@@ -141,7 +141,7 @@ std::string summary_markdown(const RunResult& run, const RunResult* off) {
     m << "\n";
   }
   m << "\nStep time is the control cycle's own work (read, CFIK track, write) on this machine, wall clock: "
-    << "a figure, not a bound (see docs/timing.md).\n";
+    << "a figure, not a bound (see docs/benchmarks.md).\n";
   for (const auto& n : run.notes) m << "\nNote: " << n << "\n";
   m << "\nPlots: joints_<arm>.png, clearance.png, ee_error.png, top_view.png.\n";
   return m.str();
