@@ -32,7 +32,7 @@ struct ControlLoopConfig {
 struct ControlLoopCounters {
   std::uint64_t cycles = 0;
   std::uint64_t overruns = 0;  ///< cycles whose own work took longer than the period
-  std::uint64_t holds = 0;     ///< cycles that sent no new target
+  std::uint64_t holds = 0;     ///< cycles that held (sent no fresh target)
   std::uint64_t bus_retries = 0;
   std::uint64_t bus_errors = 0;
   std::uint64_t invalid_inputs = 0;
