@@ -154,11 +154,13 @@ inline void evaluate_constraints(const Eigen::Matrix<S, 3, M>& p_BS, const Eigen
 
 /// True when some robot sphere, moving linearly from p_BS0 to p_BS1 during [0, dt_s], touches an
 /// obstacle it did not already touch at the start (sphere obstacles keep their velocity; static
-/// shapes through their VO with tau = dt_s, i.e. the swept segment). Exact, no neighbour filter.
+/// shapes through their VO with tau = dt_s, i.e. the swept segment). With `end_too`, a sphere
+/// pair already in contact at the start that is still in contact at the end also counts.
+/// Exact, no neighbour filter.
 template <typename S, int M, class SceneT>
 inline bool swept_contact(const Eigen::Matrix<S, 3, M>& p_BS0, const Eigen::Matrix<S, 3, M>& p_BS1,
                           const std::array<double, static_cast<std::size_t>(M)>& radius_m, const SceneT& scene, S dt_s, S margin_m,
-                          int self_owner) noexcept {
+                          int self_owner, bool end_too = false) noexcept {
   const S inv_dt = S(1) / dt_s;
   for (int m = 0; m < M; ++m) {
     const S r_m = static_cast<S>(radius_m[static_cast<std::size_t>(m)]);
@@ -171,8 +173,11 @@ inline bool swept_contact(const Eigen::Matrix<S, 3, M>& p_BS0, const Eigen::Matr
       const S R = r_m + o.radius_m + margin_m;
       const Vec3<S> d0 = p0 - o.p_B;
       const S d0n = d0.norm();
-      if (d0n <= R) continue;  // already in contact: judged by psi, not here
       const Vec3<S> w = dp - o.v_B * dt_s;  // relative displacement over the step
+      if (d0n <= R) {  // already in contact at the start
+        if (end_too && (d0 + w).norm() <= R) return true;
+        continue;
+      }
       const S ww = w.squaredNorm();
       if (d0n - R > std::sqrt(ww)) continue;
       S s = ww > S(0) ? -d0.dot(w) / ww : S(0);

@@ -428,7 +428,7 @@ class Solver {
   bool candidate_safe(const Eval& ev, const SceneT& scene, S dt_s) noexcept {
     if (ev.psi_max > S(0)) return false;
     return !swept_contact(core_.centres0(), core_.centres(), Spheres::kRadius, scene, dt_s, p_.margin_m,
-                          p_.self_owner);
+                          p_.self_owner, true);
   }
 
   template <class SceneT>
