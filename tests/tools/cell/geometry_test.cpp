@@ -51,7 +51,7 @@ TEST(CellGeometry, CylinderSignedDistanceKnownPoints) {
   const Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   EXPECT_NEAR(cfik::cell::point_cylinder_signed_distance({0.5, 0, 0}, X, 0.2, 0.5), 0.3, 1e-12);
   EXPECT_NEAR(cfik::cell::point_cylinder_signed_distance({0, 0, 0.8}, X, 0.2, 0.5), 0.3, 1e-12);
-  EXPECT_NEAR(cfik::cell::point_cylinder_signed_distance({0.6, 0, 0.9}, X, 0.2, 0.5), 0.5, 1e-12);
+  EXPECT_NEAR(cfik::cell::point_cylinder_signed_distance({0.6, 0, 0.9}, X, 0.2, 0.5), std::sqrt(0.4 * 0.4 + 0.4 * 0.4), 1e-12);  // past the rim
   EXPECT_NEAR(cfik::cell::point_cylinder_signed_distance({0, 0, 0}, X, 0.2, 0.5), -0.2, 1e-12);
   EXPECT_NEAR(cfik::cell::point_cylinder_signed_distance({0.1, 0, 0.45}, X, 0.2, 0.5), -0.05, 1e-12);
 }
