@@ -3,7 +3,8 @@
 #   cfik_hal_loopback    simulated joint bus (commands become states after one cycle)
 #   cfik_hal_canopen     CiA 301 / CiA 402 as pure functions over integers
 #   cfik_hal_memory_bus  in-process CAN transport for unit tests
-#   cfik_hal_socketcan   Linux SocketCAN transport (the only OS code in hal; Linux only)
+#   cfik_hal_socketcan   Linux SocketCAN transport (OS code; Linux only)
+#   cfik_hal_posix       the POSIX monotonic clock (OS code; header-only)
 # Consumers link the cfik::hal* aliases.
 add_library(cfik_hal INTERFACE)
 add_library(cfik::hal ALIAS cfik_hal)
@@ -15,4 +16,5 @@ add_subdirectory(canopen)
 add_subdirectory(memory_bus)
 if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
   add_subdirectory(socketcan)
+  add_subdirectory(posix)
 endif()

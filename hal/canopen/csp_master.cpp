@@ -38,6 +38,7 @@ bool valid_options(const CspMasterOptions& o, std::size_t joint_count) noexcept 
         !(c.min_position_rad < c.max_position_rad)) {
       return false;
     }
+    if (!std::isfinite(c.max_target_step_rad) || !(c.max_target_step_rad >= 0.0)) return false;
     for (std::size_t k = 0; k < j; ++k) {
       if (o.joints[k].node_id == c.node_id) return false;
     }
@@ -67,6 +68,7 @@ void CspMaster::reset_runtime() noexcept {
     nmt_start_pending_[j] = false;
     health_[j] = JointHealth::not_enabled;
     hold_target_[j] = 0;
+    target_live_[j] = false;
   }
   bus_error_ = false;
   bus_error_code_ = 0;
@@ -302,6 +304,22 @@ Result CspMaster::on_read(std::uint64_t now_us, JointState* states) {
   return r;
 }
 
+// The previous target (what the drive was last told; its actual position on the first enabled
+// cycle) plus at most max_target_step_rad, in counts rounded up by one so that a
+// step of exactly the limit is never cut by the rounding of the two conversions.
+std::int32_t CspMaster::limit_target_step(const CspJointConfig& cfg, std::int32_t previous, std::int32_t wanted) noexcept {
+  if (!(cfg.max_target_step_rad > 0.0)) return wanted;
+  const double step_counts = std::ceil(cfg.max_target_step_rad * cfg.scaling.counts_per_rad) + 1.0;
+  const std::int64_t step = step_counts < 2147483647.0 ? static_cast<std::int64_t>(step_counts) : 2147483647;
+  const std::int64_t lo = static_cast<std::int64_t>(previous) - step;
+  const std::int64_t hi = static_cast<std::int64_t>(previous) + step;
+  const std::int64_t w = wanted;
+  if (w >= lo && w <= hi) return wanted;
+  ++counters_.targets_step_limited;
+  // lo and hi lie between previous and wanted, both of which fit int32.
+  return static_cast<std::int32_t>(w < lo ? lo : hi);
+}
+
 Result CspMaster::on_write(std::uint64_t, const JointCommand* commands) {
   Result r = Result::ok;
   for (std::size_t j = 0; j < n_; ++j) {
@@ -313,18 +331,21 @@ Result CspMaster::on_write(std::uint64_t, const JointCommand* commands) {
     // The target: a new one only when every joint is healthy; otherwise the hold position.
     std::int32_t target = hold_target_[j];
     bool holding = true;
-    if (d.state != Cia402State::operation_enabled || !have_position_[j]) {
+    const bool following = d.state == Cia402State::operation_enabled && have_position_[j];
+    if (!following) {
       target = d.position_actual;  // not following: enabling must start where the drive is
     } else if (!any_unhealthy_) {
       double q = commands[j].position_rad;
       q = q < cfg.min_position_rad ? cfg.min_position_rad : (q > cfg.max_position_rad ? cfg.max_position_rad : q);
       std::int32_t counts = 0;
       if (radians_to_counts(cfg.scaling, q, &counts) == UnitStatus::ok) {
-        target = counts;
+        // On the first enabled cycle the drive stands at its actual position.
+        target = limit_target_step(cfg, target_live_[j] ? hold_target_[j] : d.position_actual, counts);
         holding = false;
       }
     }
     hold_target_[j] = target;
+    target_live_[j] = following;
 
     // The controlword: walk the state machine toward operation enabled; quick stop (11) a drive
     // whose feedback or heartbeat is lost.

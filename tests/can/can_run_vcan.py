@@ -36,7 +36,7 @@ def limit_violations(trace, bus_path, dt):
     for r in rows:
         q = [float(r["q%d" % (j + 1)]) for j in range(n)]
         for j in range(n):
-            outside = q[j] < lo[j] - 1e-9 or q[j] > hi[j] + 1e-9
+            outside = q[j] < lo[j] - 1e-9 - 0.5 / cpr[j] or q[j] > hi[j] + 1e-9 + 0.5 / cpr[j]
             excess = abs(q[j] - prev[j]) - vmax[j] * dt * (1 + 1e-9) - 1e-12 if prev else -1.0
             if outside:
                 beyond.append((r["t_s"], j + 1, "outside the limits"))
@@ -66,18 +66,18 @@ def main():
     summary = json.load(open(os.path.join(out, "summary.json")))
     if summary.get("collisions") != 0:
         errors.append("collisions: %s" % summary.get("collisions"))
-    # The cell counts a limit violation when a measured step exceeds v_max * dt by more than
-    # 1e-9; positions on the bus are whole encoder counts, so a command exactly at the velocity
-    # limit reads back up to one count faster. Recount from the trace, allowing one count.
+    # Positions on the bus are whole encoder counts, so a command exactly at the velocity limit
+    # reads back up to one count faster. The cell allows one count (cfik_can_run gives it the
+    # bus's resolution); recount independently from the trace with the same allowance.
     sub_count, beyond = limit_violations(os.path.join(out, "right.csv"), bus, 1.0 / 50)
     print("limit violations: summary %s; from the trace %d within one encoder count (quantization), %d beyond"
           % (summary.get("limit_violations"), sub_count, len(beyond)))
     if beyond:
         errors.append("limit violations beyond one encoder count: %s" % beyond[:5])
-    if summary.get("limit_violations") != sub_count + len(beyond):
-        errors.append("the summary's %s limit violations differ from the trace's %d"
-                      % (summary.get("limit_violations"), sub_count + len(beyond)))
-    if run.returncode != 0 and not (run.returncode == 1 and not beyond and summary.get("collisions") == 0):
+    if summary.get("limit_violations") != len(beyond):
+        errors.append("the summary's %s limit violations differ from the trace's %d beyond one count"
+                      % (summary.get("limit_violations"), len(beyond)))
+    if run.returncode != 0:
         errors.append("cfik_can_run exited %d" % run.returncode)
     for f in ("summary.md", "clearance.csv", "bus.log", "bus_summary.json"):
         if not os.path.exists(os.path.join(out, f)):

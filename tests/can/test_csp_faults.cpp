@@ -3,6 +3,8 @@
 // within one cycle, quick stop where the standard says so, recovery through fault reset).
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <random>
 
 #include "alloc_counter.hpp"
@@ -362,6 +364,60 @@ TEST(CspFaults, RandomFramesInjectedNeverChangeTheTargets) {
       for (std::size_t j = 0; j < h.n; ++j) EXPECT_EQ(h.master->diagnostics(j).last_target, targets[j]);
     }
   }
+}
+
+// The master's own step limit: a controller that commands a jump gets a ramp of at most
+// max_target_step_rad per cycle (in counts: ceil(step * counts_per_rad) + 1), on a joint with
+// either direction; a command inside the limit passes unchanged.
+TEST(CspSafety, TargetJumpsAreLimitedPerCycle) {
+  Harness h;
+  for (std::size_t j = 0; j < h.n; ++j) h.options.joints[j].max_target_step_rad = 0.02;
+  h.master = std::make_unique<co::CspMaster>(*h.bus.endpoint(0), h.options);
+  // bring_up's first enabled cycles carry the default command 0 rad while the drives stand at
+  // 0.1 j rad: those are limited too (counted); the test counts from after it.
+  bring_up(h);
+  const std::uint64_t limited_before = h.master->counters().targets_step_limited;
+  const std::int32_t max_counts = 201;  // ceil(0.02 * 10000) + 1
+  // Inside the limit: sent as asked.
+  h.command_measured();
+  h.commands[0].position_rad += 0.015;
+  std::int32_t want = 0;
+  ASSERT_EQ(co::radians_to_counts(h.options.joints[0].scaling, h.commands[0].position_rad, &want), co::UnitStatus::ok);
+  ASSERT_EQ(h.step(), Result::ok);
+  EXPECT_EQ(h.master->diagnostics(0).last_target, want);
+  EXPECT_EQ(h.master->counters().targets_step_limited, limited_before);
+
+  // A jump of 1 rad on joints 0 (direction +1) and 1 (direction -1): ramps.
+  const double goal0 = h.commands[0].position_rad + 1.0;
+  const double goal1 = h.states[1].position_rad - 1.0;
+  h.commands[0].position_rad = goal0;
+  h.commands[1].position_rad = goal1;
+  std::int32_t prev0 = h.master->diagnostics(0).last_target, prev1 = h.master->diagnostics(1).last_target;
+  int limited_cycles = 0;
+  for (int k = 0; k < 80; ++k) {
+    ASSERT_EQ(h.step(), Result::ok);
+    const std::int32_t t0 = h.master->diagnostics(0).last_target, t1 = h.master->diagnostics(1).last_target;
+    EXPECT_LE(std::abs(t0 - prev0), max_counts) << "cycle " << k;
+    EXPECT_LE(std::abs(t1 - prev1), max_counts) << "cycle " << k;
+    if (std::abs(t0 - prev0) == max_counts) ++limited_cycles;
+    prev0 = t0;
+    prev1 = t1;
+  }
+  // 1 rad at 0.0201 rad per cycle: 50 limited cycles, then the goal itself.
+  EXPECT_EQ(limited_cycles, 49);
+  EXPECT_NEAR(h.states[0].position_rad, goal0, 1e-4);
+  EXPECT_NEAR(h.states[1].position_rad, goal1, 1e-4);
+  EXPECT_EQ(h.master->counters().targets_step_limited - limited_before, 98u);
+}
+
+TEST(CspSafety, AStepLimitThatIsNotFiniteMakesTheOptionsInvalid) {
+  Harness h;
+  h.options.joints[1].max_target_step_rad = std::nan("");
+  EXPECT_FALSE(co::valid_options(h.options, h.n));
+  h.options.joints[1].max_target_step_rad = -0.1;
+  EXPECT_FALSE(co::valid_options(h.options, h.n));
+  h.options.joints[1].max_target_step_rad = 0.0;  // no limit
+  EXPECT_TRUE(co::valid_options(h.options, h.n));
 }
 
 TEST(CspRealTime, ReadAndWriteDoNotAllocate) {

@@ -1,7 +1,7 @@
 # cfik_can_run: a scenario with one arm on the CANopen CSP master over SocketCAN against
-# cfik_drive_sim (docs/can-bus.md). Needs the cell (CFIK_WIP_CELL for now) and SocketCAN.
-# cfik_cell is defined in tools/cell, added after this folder: link by name, no TARGET check.
-if(NOT CFIK_WIP_CELL OR NOT TARGET cfik_hal_socketcan OR NOT TARGET cfik_can_log)
+# cfik_drive_sim (docs/can-bus.md). Needs SocketCAN and the cell; cfik_cell is defined in
+# tools/cell, added after this folder: linked by name, no TARGET check.
+if(NOT TARGET cfik_hal_socketcan OR NOT TARGET cfik_can_log)
   return()
 endif()
 add_executable(cfik_can_run main.cpp)

@@ -271,7 +271,7 @@ int main(int argc, char** argv) {
     std::cerr << "cfik_can_run: " << error << "\n";
     return 2;
   }
-  const auto bus = cfik::bus_config::load_bus_config(bus_path, &error);
+  auto bus = cfik::bus_config::load_bus_config(bus_path, &error);
   if (!bus) {
     std::cerr << "cfik_can_run: " << error << "\n";
     return 2;
@@ -284,10 +284,11 @@ int main(int argc, char** argv) {
   if (period_us != bus->cycle_period_us) {
     std::cerr << "cfik_can_run: note: cycle " << period_us << " us, the bus file says " << bus->cycle_period_us
               << " us (the drives measure the SYNC period, the rate given wins)\n";
+    bus->set_cycle_period_us(static_cast<std::uint32_t>(period_us));
   }
 
-  const cfik::cell::ArmSpec* arm = nullptr;
-  for (const auto& a : scenario->arms) {
+  cfik::cell::ArmSpec* arm = nullptr;
+  for (auto& a : scenario->arms) {
     if (arm_name.empty() ? a.cfik : a.name == arm_name) {
       arm = &a;
       break;
@@ -298,6 +299,9 @@ int main(int argc, char** argv) {
     return usage("arm '" + arm->name + "' has " + std::to_string(arm->start_q.size()) + " joints, the bus file " +
                  std::to_string(bus->joints.size()));
   }
+  // Positions come back as whole encoder counts: the cell's limit check allows one count.
+  arm->position_resolution_rad.clear();
+  for (const auto& j : bus->joints) arm->position_resolution_rad.push_back(1.0 / j.config.scaling.counts_per_rad);
 
   // The master's transport: SocketCAN, no filters (the log sees the whole bus), error frames on.
   cfik::hal::SocketCanTransport can;
@@ -549,7 +553,8 @@ int main(int argc, char** argv) {
      << ", \"error_frames\": " << c.error_frames << ", \"malformed_frames\": " << c.malformed_frames
      << ", \"unexpected_frames\": " << c.unexpected_frames << ", \"send_failures\": " << c.send_failures
      << ", \"nmt_starts_sent\": " << c.nmt_starts_sent << ", \"fault_resets_sent\": " << c.fault_resets_sent
-     << ", \"quick_stops_sent\": " << c.quick_stops_sent << "},\n  \"rx_dropped\": " << can.stats().rx_dropped
+     << ", \"quick_stops_sent\": " << c.quick_stops_sent << ", \"targets_step_limited\": " << c.targets_step_limited
+     << "},\n  \"rx_dropped\": " << can.stats().rx_dropped
      << ",\n  \"log_lines\": " << logger.lines_logged() << "\n}\n";
   js.close();
   if (!cva || !js || !log_ok) {

@@ -1,5 +1,5 @@
 // Small fixed-size types shared by the whole real-time core. Frames follow the monogram notation
-// of docs/conventions.md: p_BS is the position of S in frame B, X_BE the pose of E in B.
+// of docs/architecture.md ("Frames and names"): p_BS is the position of S in frame B, X_BE the pose of E in B.
 #pragma once
 
 #include <Eigen/Core>

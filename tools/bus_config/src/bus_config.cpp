@@ -63,7 +63,20 @@ void check_mapping(const std::string& path, const YAML::Node& list, const std::v
   }
 }
 
+// The velocity limit over one cycle plus 10%: the solver already keeps within the limit, so the
+// master's step limit only acts on a controller fault. 0 (no velocity limit) means no step limit.
+double default_target_step_rad(double max_velocity_rad_s, std::uint32_t cycle_period_us) {
+  return 1.1 * max_velocity_rad_s * 1e-6 * static_cast<double>(cycle_period_us);
+}
+
 }  // namespace
+
+void BusFile::set_cycle_period_us(std::uint32_t period_us) {
+  cycle_period_us = period_us;
+  for (auto& j : joints) {
+    if (j.target_step_from_velocity) j.config.max_target_step_rad = default_target_step_rad(j.max_velocity_rad_s, period_us);
+  }
+}
 
 co::CspMasterOptions BusFile::master_options() const {
   co::CspMasterOptions o;
@@ -121,7 +134,7 @@ std::optional<BusFile> parse_bus_config(const std::string& text, const std::stri
     for (const YAML::Node& jn : joints) {
       if (!jn.IsMap()) fail(path, jn, "each joint must be a map");
       check_keys(path, jn, {"name", "node_id", "counts_per_rad", "direction", "zero_offset_counts", "rpdo", "tpdo",
-                            "min_rad", "max_rad", "max_velocity_rad_s"});
+                            "min_rad", "max_rad", "max_velocity_rad_s", "max_target_step_rad"});
       JointEntry e;
       e.name = get<std::string>(path, jn, "name", "", true);
       const int node = get<int>(path, jn, "node_id", 0, true);
@@ -146,6 +159,12 @@ std::optional<BusFile> parse_bus_config(const std::string& text, const std::stri
       if (!(e.config.min_position_rad < e.config.max_position_rad)) fail(path, jn, "min_rad must be below max_rad");
       e.max_velocity_rad_s = get<double>(path, jn, "max_velocity_rad_s", 0.0);
       if (!(e.max_velocity_rad_s >= 0.0)) fail(path, jn, "max_velocity_rad_s must be >= 0");
+      e.target_step_from_velocity = !jn["max_target_step_rad"];
+      e.config.max_target_step_rad = get<double>(path, jn, "max_target_step_rad", 0.0);
+      if (e.target_step_from_velocity) e.config.max_target_step_rad = default_target_step_rad(e.max_velocity_rad_s, b.cycle_period_us);
+      if (!std::isfinite(e.config.max_target_step_rad) || !(e.config.max_target_step_rad >= 0.0)) {
+        fail(path, jn, "max_target_step_rad must be finite and >= 0");
+      }
       b.joints.push_back(e);
     }
     std::string why;

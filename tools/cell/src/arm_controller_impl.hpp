@@ -9,7 +9,7 @@
 #include "cfik/scene.hpp"
 #include "cfik_cell/arm_registry.hpp"
 #include "cfik_hal/loopback/loopback_bus.hpp"
-#include "steady_clock.hpp"
+#include "cfik_hal/posix/monotonic_clock.hpp"
 
 namespace cfik::cell {
 
@@ -109,7 +109,7 @@ class ArmControllerImpl final : public ArmController {
   }
 
   std::unique_ptr<hal::JointBus> bus_;
-  SteadyClock stopwatch_;
+  hal::MonotonicClock stopwatch_;
   Loop loop_;
   Scene<double, kCellMaxSpheres, 16, 16> scene_;
 };

@@ -184,8 +184,10 @@ RunResult run_cell(const Scenario& sc, bool avoidance, const std::function<void(
       res.max_ee_error_m = std::max(res.max_ee_error_m, row.ee_error_m);
       for (int j = 0; j < a.info->dof; ++j) {
         const auto uj = static_cast<std::size_t>(j);
-        const bool outside = q[uj] < a.info->q_min[uj] - 1e-9 || q[uj] > a.info->q_max[uj] + 1e-9;
-        const bool too_fast = std::abs(q[uj] - a.q_prev[uj]) > a.info->v_max[uj] * dt * (1.0 + 1e-9) + 1e-12;
+        // A quantised reading is within half a count of the truth: one count on a difference.
+        const double res_rad = uj < a.spec->position_resolution_rad.size() ? a.spec->position_resolution_rad[uj] : 0.0;
+        const bool outside = q[uj] < a.info->q_min[uj] - 1e-9 - 0.5 * res_rad || q[uj] > a.info->q_max[uj] + 1e-9 + 0.5 * res_rad;
+        const bool too_fast = std::abs(q[uj] - a.q_prev[uj]) > a.info->v_max[uj] * dt * (1.0 + 1e-9) + 1e-12 + res_rad;
         if (outside || too_fast) ++res.limit_violations;
       }
       a.q_prev = q;

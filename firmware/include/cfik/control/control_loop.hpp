@@ -4,7 +4,8 @@
 //
 // Safety rules of a cycle (docs/control-loop.md):
 // - The bus reports retry or error, or a joint is unhealthy: no new target. The last command
-//   is sent again (the hold position); the cycle counts a hold and names the joint.
+//   is sent again (the hold position); the cycle counts a hold and names the joint. Before the
+//   first command nothing is written (there is no trusted position to hold yet).
 // - The solver reports hold or invalid_input: the arm is commanded to stay where it is.
 // - Measured positions slightly outside the limits (encoder quantisation, lag) are clamped into
 //   the limits before the solver sees them; a non-finite measurement is a bus fault.
@@ -81,7 +82,9 @@ class ControlLoop {
     }
     if (report_.status == Status::hold || report_.status == Status::invalid_input) ++counters_.holds;
     if (report_.status == Status::invalid_input) ++counters_.invalid_inputs;
-    write_commands(now_us);
+    // Before the first good read there is no position to hold (a non-finite reading was
+    // replaced by a placeholder): nothing is written, the drives keep their own position.
+    if (report_.bus == hal::Result::ok || have_command_) write_commands(now_us);
     const std::uint64_t t1 = stopwatch_.now_us();
     report_.step_us = static_cast<std::uint32_t>(t1 > t0 ? t1 - t0 : 0);
     if (report_.step_us > config_.period_us) ++counters_.overruns;

@@ -16,6 +16,8 @@ struct JointEntry {
   std::string name;
   hal::canopen::CspJointConfig config;
   double max_velocity_rad_s = 0.0;  ///< the simulated drive's limit (0 = none)
+  /// max_target_step_rad was not in the file: it is 1.1 * max_velocity_rad_s * the cycle period.
+  bool target_step_from_velocity = true;
 };
 
 struct BusFile {
@@ -31,6 +33,9 @@ struct BusFile {
 
   /// The master's options (joint_count = joints.size()).
   hal::canopen::CspMasterOptions master_options() const;
+  /// Runs the bus at another cycle period: the target step limits that follow from the
+  /// velocity limits are recomputed for it.
+  void set_cycle_period_us(std::uint32_t period_us);
 };
 
 /// Loads and validates a bus file. On error: nullopt and "file:line: what" in *error.

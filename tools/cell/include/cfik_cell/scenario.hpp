@@ -38,6 +38,10 @@ struct ArmSpec {
   std::vector<Waypoint> path;
   double lag_s = 0.0;           ///< loopback first-order lag of the simulated joints
   double max_ee_error_m = 0.05; ///< test bound on the tracking error while not avoiding
+  /// Resolution of the measured joint positions (rad per joint; empty = exact, as on the
+  /// loopback bus). A quantised bus (encoder counts) sets one count: the limit check then allows
+  /// one count of reading error. Not read from scenario files: the bus sets it (cfik_can_run).
+  std::vector<double> position_resolution_rad;
 };
 
 struct HumanWaypoint {

@@ -44,6 +44,10 @@ struct CspJointConfig {
   /// Joint limits (rad); targets are clamped into them as a last safety net. min < max.
   double min_position_rad = -1e9;
   double max_position_rad = 1e9;
+  /// Largest change of the target from one cycle to the next while enabled (rad, >= 0; 0 = no
+  /// limit). A second safety net behind the solver's velocity limit: a controller fault that
+  /// commands a jump moves the drive by at most this much per SYNC (plus one count of rounding).
+  double max_target_step_rad = 0.0;
 };
 
 /// The master's options; must list exactly the joints the BusConfig has.
@@ -80,6 +84,7 @@ struct CspMasterCounters {
   std::uint64_t nmt_starts_sent = 0;
   std::uint64_t fault_resets_sent = 0;  ///< controlwords with the bit-7 rising edge
   std::uint64_t quick_stops_sent = 0;
+  std::uint64_t targets_step_limited = 0;  ///< new targets shortened to max_target_step_rad
 };
 
 /// One joint's bus-level view (diagnostics and tests). Real-time safe to read.
@@ -120,6 +125,7 @@ class CspMaster final : public JointBus {
   void evaluate(std::size_t j, std::uint64_t now_us, JointState* state) noexcept;
   bool send(const CanFrame& frame) noexcept;
   bool send_nmt(NmtCommand command, std::uint8_t node) noexcept;
+  std::int32_t limit_target_step(const CspJointConfig& cfg, std::int32_t previous, std::int32_t wanted) noexcept;
   Result send_rpdos_and_sync(const std::int32_t* targets, bool use_targets, Cia402Goal goal) noexcept;
   void reset_runtime() noexcept;
 
@@ -145,6 +151,9 @@ class CspMaster final : public JointBus {
   bool nmt_start_pending_[kMaxJoints] = {};
   JointHealth health_[kMaxJoints] = {};     // from the last read
   std::int32_t hold_target_[kMaxJoints] = {};
+  /// The last write() sent this joint a target while it was operation enabled (so hold_target_
+  /// is where the drive is going, and the base of the next step limit).
+  bool target_live_[kMaxJoints] = {};
 
   bool bus_error_ = false;
   std::uint16_t bus_error_code_ = 0;  // the error class bits of the last error frame
