@@ -1,8 +1,10 @@
-// cfik_sweep SCENARIO --runs N --seed S --out DIR [--rate HZ] [--threads T]
+// cfik_sweep SCENARIO --runs N --seed S --out DIR [--rate HZ] [--threads T] [--report-run R]
 // Runs a scenario many times with randomized people (path offset, walking speed, start time,
 // body size) and randomized timing of the plain-IK arms, and reports collisions (target 0),
 // safe holds and the tracking-error distribution. Every run is reproducible from (seed, index):
 // DIR/runs.csv lists each run's draws and results; DIR/summary.json the totals.
+// --report-run R runs only run R of that sweep and writes cfik_run's full report of it into DIR
+// (traces, clearance, summary; plot it with tools/plot/plot_run.py): to look at a collision.
 // Exit status: 0 no collision and no limit violation, 1 otherwise, 2 bad arguments.
 #include <algorithm>
 #include <atomic>
@@ -19,6 +21,7 @@
 #include <vector>
 
 #include "cfik_cell/cell.hpp"
+#include "cfik_cell/report.hpp"
 #include "cfik_cell/scenario.hpp"
 
 namespace {
@@ -82,6 +85,7 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   double rate_hz = 0;
   unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+  long report_run = -1;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
@@ -90,14 +94,15 @@ int main(int argc, char** argv) {
     else if (a == "--out") out = value();
     else if (a == "--rate") rate_hz = std::atof(value().c_str());
     else if (a == "--threads") threads = static_cast<unsigned>(std::max(1, std::atoi(value().c_str())));
+    else if (a == "--report-run") report_run = std::atol(value().c_str());
     else if (!a.empty() && a[0] != '-' && scenario_path.empty()) scenario_path = a;
     else {
-      std::cerr << "usage: cfik_sweep SCENARIO.yaml --runs N --seed S --out DIR [--rate HZ] [--threads T]\n";
+      std::cerr << "usage: cfik_sweep SCENARIO.yaml --runs N --seed S --out DIR [--rate HZ] [--threads T] [--report-run R]\n";
       return 2;
     }
   }
   if (scenario_path.empty() || out.empty() || runs <= 0) {
-    std::cerr << "usage: cfik_sweep SCENARIO.yaml --runs N --seed S --out DIR [--rate HZ] [--threads T]\n";
+    std::cerr << "usage: cfik_sweep SCENARIO.yaml --runs N --seed S --out DIR [--rate HZ] [--threads T] [--report-run R]\n";
     return 2;
   }
   std::string error;
@@ -119,6 +124,22 @@ int main(int argc, char** argv) {
     d.scale = rng.uniform(0.9, 1.1);
     d.arm_time_scale = rng.uniform(0.8, 1.25);
     d.arm_shift_s = rng.uniform(-1.0, 1.0);
+  }
+  if (report_run >= 0) {
+    if (report_run >= runs) {
+      std::cerr << "cfik_sweep: --report-run must be below --runs\n";
+      return 2;
+    }
+    const Draw& d = outcomes[static_cast<std::size_t>(report_run)].draw;
+    const cfik::cell::Scenario sc = randomized(*base, d, rate_hz);
+    const cfik::cell::RunResult res = cfik::cell::run_cell(sc, true);
+    std::string err;
+    if (!cfik::cell::write_traces(res, out, err) || !cfik::cell::write_summary(res, nullptr, out, err)) {
+      std::cerr << "cfik_sweep: " << err << "\n";
+      return 2;
+    }
+    std::cout << cfik::cell::summary_markdown(res, nullptr);
+    return (res.collisions == 0 && res.limit_violations == 0) ? 0 : 1;
   }
   std::atomic<long> next{0}, done{0};
   std::mutex print;

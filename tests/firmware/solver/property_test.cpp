@@ -54,6 +54,7 @@ TYPED_TEST(Property, RandomScenes) {
   Sv solver;
   cfik::Rng rng(77);
   int counts[6] = {};
+  int evading_checked = 0;
   for (int t = 0; t < kPropertyScenes; ++t) {
     const Q q_now = random_q<Arm>(rng, 0.02);
     const Q q_goal = random_q<Arm>(rng, 0.02);
@@ -120,7 +121,48 @@ TYPED_TEST(Property, RandomScenes) {
                 Chain::kVMax[k] * static_cast<double>(dt) + 1e-12)
           << "scene " << t << " joint " << i;
     }
-    if (r.status == cfik::Status::hold) EXPECT_EQ(q_cmd, q_now);
+    if (r.status == cfik::Status::hold) {
+      EXPECT_EQ(q_cmd, q_now);
+    }
+    if (r.status == cfik::Status::evading) {
+      // An evading step may still touch a sphere obstacle, but never worse than holding: per
+      // pair, when the step's smallest gap over [0, dt] (or its final gap) is negative it is not
+      // below holding's. Brute force over N samples of the solver's motion model; the gap is
+      // 1-Lipschitz in the relative path length, so a sampled minimum is at most
+      // |relative displacement| / (2 N) above the true one.
+      ++evading_checked;
+      const auto cs = centres_at<Arm>(q_now);
+      const auto ce = centres_at<Arm>(q_cmd);
+      const int N = 400;
+      const double dtd = static_cast<double>(dt);
+      // The solver compares gaps in S with a tolerance of 64 epsilon (7.6e-6 m in float) on top
+      // of float FK rounding (about 1e-6 m): "no worse" holds to that resolution.
+      const double fp = sizeof(S) == 8 ? 1e-9 : 1e-5;
+      for (int m = 0; m < M; ++m) {
+        const double r_m = Spheres::kRadius[std::size_t(m)];
+        for (int i = 0; i < scene.sphere_count(); ++i) {
+          const auto& o = scene.sphere(i);
+          const double R = r_m + static_cast<double>(o.radius_m) + static_cast<double>(solver.params().margin_m);
+          const Eigen::Vector3d o_p = o.p_B.template cast<double>(), o_v = o.v_B.template cast<double>();
+          double step_min = 1e9, hold_min = 1e9;
+          for (int j = 0; j <= N; ++j) {
+            const double s = static_cast<double>(j) / N;
+            const Eigen::Vector3d p_A = o_p + s * dtd * o_v;
+            step_min = std::min(step_min, (cs.col(m) + s * (ce.col(m) - cs.col(m)) - p_A).norm() - R);
+            hold_min = std::min(hold_min, (cs.col(m) - p_A).norm() - R);
+          }
+          const double step_end = (ce.col(m) - (o_p + dtd * o_v)).norm() - R;
+          const double hold_end = (cs.col(m) - (o_p + dtd * o_v)).norm() - R;
+          const double slack = ((ce.col(m) - cs.col(m)) - dtd * o_v).norm() / (2.0 * N) + fp;
+          if (step_min <= 0) {
+            EXPECT_GE(step_min, hold_min - slack) << "scene " << t << " sphere " << m << " obstacle " << i;
+          }
+          if (step_end <= 0) {
+            EXPECT_GE(step_end, hold_end - fp) << "scene " << t << " sphere " << m << " obstacle " << i;
+          }
+        }
+      }
+    }
     if (r.status != cfik::Status::converged && r.status != cfik::Status::off_target) continue;
     // Brute force over the step, in the solver's motion model: every sphere centre moves on the
     // straight segment from its position at q_now to its position at q_cmd (the end is exactly the
@@ -168,6 +210,7 @@ TYPED_TEST(Property, RandomScenes) {
   // The scenes exercise every outcome of track.
   EXPECT_GT(counts[static_cast<int>(cfik::Status::off_target)], 0);
   EXPECT_GT(counts[static_cast<int>(cfik::Status::evading)] + counts[static_cast<int>(cfik::Status::hold)], 0);
+  this->RecordProperty("evading_checked", evading_checked);
 }
 
 }  // namespace

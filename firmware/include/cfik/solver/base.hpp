@@ -193,11 +193,13 @@ class SolverBase {
                           p_.self_owner, true);
   }
 
+  // Whether the step q_now -> q makes some contact worse than holding would (the test of an
+  // evading step; swept_contact_worse_than_hold).
   template <class SceneT>
-  bool swept_contact_at(const JointVector& q, const SceneT& scene, S dt_s) noexcept {
+  bool worse_than_hold_at(const JointVector& q, const SceneT& scene, S dt_s) noexcept {
     Chain::link_frames(q, core_.frames());
     Spheres::centres(core_.frames(), c1_);
-    return swept_contact(core_.centres0(), c1_, Spheres::kRadius, scene, dt_s, p_.margin_m, p_.self_owner);
+    return swept_contact_worse_than_hold(core_.centres0(), c1_, Spheres::kRadius, scene, dt_s, p_.margin_m, p_.self_owner);
   }
 
 

@@ -152,6 +152,74 @@ inline void evaluate_constraints(const Eigen::Matrix<S, 3, M>& p_BS, const Eigen
   }
 }
 
+/// True when a sphere of radius rr (margin included) moving from p0 by dp during [0, dt_s]
+/// touches a static box or cylinder it did not touch at the start (through their VO with
+/// tau = dt_s, i.e. the swept segment).
+template <typename S, class SceneT>
+inline bool swept_contact_static(const Vec3<S>& p0, const Vec3<S>& dp, S rr, const SceneT& scene, S dt_s) noexcept {
+  const S travel = dp.norm();
+  const Vec3<S> v = dp / dt_s;
+  const Vec3<S> zero = Vec3<S>::Zero();
+  for (int i = 0; i < scene.box_count(); ++i) {
+    const auto& o = scene.box(i);
+    if ((p0 - o.X_BO.p).norm() - solver_detail::bounding_radius(o.half_extents_m) - rr > travel) continue;
+    if (vo::sphere_box(p0, rr, zero, o.X_BO, o.half_extents_m, dt_s).overlap) continue;
+    if (vo::sphere_box(p0, rr, v, o.X_BO, o.half_extents_m, dt_s).value > S(0)) return true;
+  }
+  for (int i = 0; i < scene.cylinder_count(); ++i) {
+    const auto& o = scene.cylinder(i);
+    const S bound = std::sqrt(o.radius_m * o.radius_m + o.half_length_m * o.half_length_m);
+    if ((p0 - o.X_BO.p).norm() - bound - rr > travel) continue;
+    if (vo::sphere_cylinder(p0, rr, zero, o.X_BO, o.radius_m, o.half_length_m, dt_s).overlap) continue;
+    if (vo::sphere_cylinder(p0, rr, v, o.X_BO, o.radius_m, o.half_length_m, dt_s).value > S(0)) return true;
+  }
+  return false;
+}
+
+/// The step's smallest and final gaps of one robot sphere vs one moving obstacle sphere:
+/// relative start offset d0, relative displacement w over the step, contact distance R.
+template <typename S>
+inline void swept_gaps(const Vec3<S>& d0, const Vec3<S>& w, S R, S& min_gap, S& end_gap) noexcept {
+  const S ww = w.squaredNorm();
+  S s = ww > S(0) ? -d0.dot(w) / ww : S(0);
+  s = s < S(0) ? S(0) : (s > S(1) ? S(1) : s);
+  min_gap = (d0 + s * w).norm() - R;
+  end_gap = (d0 + w).norm() - R;
+}
+
+/// True when the step p_BS0 -> p_BS1 makes some contact worse than holding (p_BS1 = p_BS0)
+/// would: against a sphere obstacle, a smallest gap over the step or a final gap that is
+/// negative and below holding's; against a static box or cylinder, any contact the sphere did not
+/// already have (holding never touches a static shape it does not touch). The acceptance test
+/// of an evading step: when every step collides, the arm must still move away rather than be
+/// run into. Exact, no neighbour filter.
+template <typename S, int M, class SceneT>
+inline bool swept_contact_worse_than_hold(const Eigen::Matrix<S, 3, M>& p_BS0, const Eigen::Matrix<S, 3, M>& p_BS1,
+                                          const std::array<double, static_cast<std::size_t>(M)>& radius_m,
+                                          const SceneT& scene, S dt_s, S margin_m, int self_owner) noexcept {
+  // Below this a difference of gaps is rounding, not motion (float resolves ~1e-7 m at 1 m).
+  const S tol = std::numeric_limits<S>::epsilon() * S(64);
+  for (int m = 0; m < M; ++m) {
+    const S r_m = static_cast<S>(radius_m[static_cast<std::size_t>(m)]);
+    const Vec3<S> p0 = p_BS0.col(m);
+    const Vec3<S> dp = p_BS1.col(m) - p0;
+    for (int i = 0; i < scene.sphere_count(); ++i) {
+      const auto& o = scene.sphere(i);
+      if (self_owner >= 0 && o.owner == self_owner) continue;
+      const S R = r_m + o.radius_m + margin_m;
+      const Vec3<S> d0 = p0 - o.p_B;
+      const Vec3<S> w_hold = -o.v_B * dt_s;
+      S step_min = S(0), step_end = S(0), hold_min = S(0), hold_end = S(0);
+      swept_gaps<S>(d0, dp + w_hold, R, step_min, step_end);
+      swept_gaps<S>(d0, w_hold, R, hold_min, hold_end);
+      if (step_min <= S(0) && step_min < hold_min - tol) return true;
+      if (step_end <= S(0) && step_end < hold_end - tol) return true;
+    }
+    if (swept_contact_static(p0, dp, r_m + margin_m, scene, dt_s)) return true;
+  }
+  return false;
+}
+
 /// True when some robot sphere, moving linearly from p_BS0 to p_BS1 during [0, dt_s], touches an
 /// obstacle it did not already touch at the start (sphere obstacles keep their velocity; static
 /// shapes through their VO with tau = dt_s, i.e. the swept segment). With `end_too`, a sphere
@@ -161,12 +229,10 @@ template <typename S, int M, class SceneT>
 inline bool swept_contact(const Eigen::Matrix<S, 3, M>& p_BS0, const Eigen::Matrix<S, 3, M>& p_BS1,
                           const std::array<double, static_cast<std::size_t>(M)>& radius_m, const SceneT& scene, S dt_s, S margin_m,
                           int self_owner, bool end_too = false) noexcept {
-  const S inv_dt = S(1) / dt_s;
   for (int m = 0; m < M; ++m) {
     const S r_m = static_cast<S>(radius_m[static_cast<std::size_t>(m)]);
     const Vec3<S> p0 = p_BS0.col(m);
     const Vec3<S> dp = p_BS1.col(m) - p0;
-    const S travel = dp.norm();
     for (int i = 0; i < scene.sphere_count(); ++i) {
       const auto& o = scene.sphere(i);
       if (self_owner >= 0 && o.owner == self_owner) continue;
@@ -184,23 +250,7 @@ inline bool swept_contact(const Eigen::Matrix<S, 3, M>& p_BS0, const Eigen::Matr
       s = s < S(0) ? S(0) : (s > S(1) ? S(1) : s);
       if ((d0 + s * w).norm() <= R) return true;
     }
-    const Vec3<S> v = dp * inv_dt;
-    for (int i = 0; i < scene.box_count(); ++i) {
-      const auto& o = scene.box(i);
-      const S rr = r_m + margin_m;
-      if ((p0 - o.X_BO.p).norm() - solver_detail::bounding_radius(o.half_extents_m) - rr > travel) continue;
-      if (vo::sphere_box(p0, rr, Vec3<S>::Zero().eval(), o.X_BO, o.half_extents_m, dt_s).overlap) continue;
-      if (vo::sphere_box(p0, rr, v, o.X_BO, o.half_extents_m, dt_s).value > S(0)) return true;
-    }
-    for (int i = 0; i < scene.cylinder_count(); ++i) {
-      const auto& o = scene.cylinder(i);
-      const S rr = r_m + margin_m;
-      const S bound = std::sqrt(o.radius_m * o.radius_m + o.half_length_m * o.half_length_m);
-      if ((p0 - o.X_BO.p).norm() - bound - rr > travel) continue;
-      const Vec3<S> zero = Vec3<S>::Zero();
-      if (vo::sphere_cylinder(p0, rr, zero, o.X_BO, o.radius_m, o.half_length_m, dt_s).overlap) continue;
-      if (vo::sphere_cylinder(p0, rr, v, o.X_BO, o.radius_m, o.half_length_m, dt_s).value > S(0)) return true;
-    }
+    if (swept_contact_static(p0, dp, r_m + margin_m, scene, dt_s)) return true;
   }
   return false;
 }

@@ -35,7 +35,10 @@ struct SolverParams {
   /// stall_window iterations earlier (and the error is not yet small).
   int stall_window = 6;
   S stall_ratio = S(0.5);
-  int track_iterations = 8;  ///< track: iterations per call (fixed budget)
+  /// track: iterations per pass (fixed budget). A call makes at most two passes (the null-space
+  /// pass and, when it cannot clear a predicted collision, the avoidance-first pass), so at most
+  /// 2 * track_iterations iterations.
+  int track_iterations = 8;
   std::uint64_t seed = 1;    ///< seed of the restart generator (re-seeded at every solve call)
   /// solve: the dt that turns configuration changes into sphere velocities,
   /// v_m = (p_m(q) - p_m(q_seed)) / solve_dt_s. 0 (the default) means a static check: the

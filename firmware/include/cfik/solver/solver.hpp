@@ -51,7 +51,7 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
   }
 
   /// One control step of period dt_s from q_now toward `target` (Algorithm 2): at most
-  /// track_iterations iterations inside the box [q_min, q_max] and |q_cmd - q_now| <= vmax dt_s
+  /// 2 * track_iterations iterations (two passes) inside the box [q_min, q_max] and |q_cmd - q_now| <= vmax dt_s
   /// (clamped, never wrapped). The final command is checked against holding before it is
   /// returned; statuses: converged, off_target (collision-free, not there yet), evading
   /// (collision predicted even when holding; the step lowers the worst psi), hold
@@ -81,7 +81,7 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
   using Base::mode;
   using Base::random_configuration;
   using Base::sphere_speed_bounds;
-  using Base::swept_contact_at;
+  using Base::worse_than_hold_at;
   using Base::velocity_box;
   using Base::best_q_;
   using Base::cand_;
@@ -282,7 +282,9 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
         return r;
       }
       const bool hold_clear = !(ev_hold.psi_max > S(0));
-      if (!hold_clear && best.psi_max < ev_hold.psi_max && !swept_contact_at(cand_, *scene, dt_s)) {
+      // Holding is predicted to collide: a step that lowers the worst psi and makes no contact
+      // worse than holding would (the arm may still be touched, but less) beats standing still.
+      if (!hold_clear && best.psi_max < ev_hold.psi_max && !worse_than_hold_at(cand_, *scene, dt_s)) {
         q_cmd = cand_;
         r.status = Status::evading;
         fill(r, best);

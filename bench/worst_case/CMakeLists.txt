@@ -1,0 +1,23 @@
+# Worst-case timing evidence (docs/timing.md) over one corpus (corpus.hpp):
+#   cfik_worst_case        every corpus call once; CSV of iterations / status / contract;
+#                          --callgrind: one callgrind dump per solver call (callgrind_report.py)
+#   cfik_bench_worst_case  Google Benchmark host timing per arm x entry point x case family
+# The corpus reuses bench/ik_protocol (random reachable targets, rng, arm traits) and
+# bench/track (the walking person). tests/firmware/solver/worst_case_test.cpp asserts the
+# budget contract over the same corpus.
+set(_cfik_wc_includes
+    "${CMAKE_CURRENT_SOURCE_DIR}"
+    "${CMAKE_CURRENT_SOURCE_DIR}/../ik_protocol"
+    "${CMAKE_CURRENT_SOURCE_DIR}/../track")
+
+add_executable(cfik_worst_case worst_case_main.cpp)
+target_link_libraries(cfik_worst_case PRIVATE cfik_firmware)
+target_include_directories(cfik_worst_case PRIVATE ${_cfik_wc_includes})
+cfik_default_warnings(cfik_worst_case)
+set_target_properties(cfik_worst_case PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bench")
+
+add_executable(cfik_bench_worst_case worst_case_bench.cpp)
+target_link_libraries(cfik_bench_worst_case PRIVATE cfik_firmware benchmark::benchmark)
+target_include_directories(cfik_bench_worst_case PRIVATE ${_cfik_wc_includes})
+cfik_default_warnings(cfik_bench_worst_case)
+set_target_properties(cfik_bench_worst_case PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bench")

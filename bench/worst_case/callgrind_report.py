@@ -1,0 +1,208 @@
+#!/usr/bin/env python3
+"""Instruction counts of every worst-case corpus call, under callgrind (docs/timing.md).
+
+Runs
+
+    valgrind --tool=callgrind --collect-atstart=no --dump-line=no \
+        --callgrind-out-file=DIR/cg.out cfik_worst_case --callgrind --csv DIR/calls.csv [ARGS]
+
+(cfik_worst_case makes one dump per solver call, labelled "<arm>/<entry point>/<case>"), reads
+each dump's instruction count (its `summary:` line, else `totals:`) and label (`desc: Trigger:
+Client Request: <label>`), and prints markdown tables per arm and entry point, the adversarial
+corpus, the normal steps and the bound cases separately (corpus.hpp: the case name's prefix
+gives the group): count, median, p99 (nearest rank), max, max/median, and which case is the max.
+
+Instruction counts (Ir) are deterministic for a given binary: they do not depend on the load of
+the machine, unlike wall-clock times. They are not times: cache misses, branch mispredictions
+and the clock are not in them.
+
+Standard library only; works with any python3 >= 3.6.
+
+    bench/worst_case/callgrind_report.py                       # run + report
+    bench/worst_case/callgrind_report.py --parse-only --out D  # report existing dumps in D
+"""
+
+import argparse
+import csv
+import glob
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+TRIGGER = "desc: Trigger: Client Request: "
+
+
+def read_dump(path):
+    """(label, instructions) of one callgrind dump, or None for a dump not made by a request."""
+    label = None
+    summary = None
+    totals = None
+    with open(path, "r", errors="replace") as f:
+        for line in f:
+            if line.startswith(TRIGGER):
+                label = line[len(TRIGGER):].strip()
+            elif line.startswith("summary:"):
+                summary = int(line.split()[1])
+                break  # the header ends with summary:; totals: (if any) is at the end
+    if summary is None:
+        with open(path, "r", errors="replace") as f:
+            for line in f:
+                if line.startswith("totals:"):
+                    totals = int(line.split()[1])
+    if label is None:
+        return None
+    count = summary if summary is not None else totals
+    return (label, count if count is not None else 0)
+
+
+def dump_number(path):
+    m = re.search(r"\.(\d+)$", path)
+    return int(m.group(1)) if m else 0
+
+
+def group_of(case):
+    if case.startswith("normal_"):
+        return "normal"
+    if case.startswith("bound_"):
+        return "bound"
+    return "adversarial"
+
+
+def median(values):
+    v = sorted(values)
+    n = len(v)
+    if n == 0:
+        return 0.0
+    return float(v[n // 2]) if n % 2 else 0.5 * (v[n // 2 - 1] + v[n // 2])
+
+
+def nearest_rank(values, p):
+    v = sorted(values)
+    if not v:
+        return 0
+    k = max(1, int(-(-p * len(v) // 1)))  # ceil(p n)
+    return v[min(k, len(v)) - 1]
+
+
+def fmt_int(x):
+    return "{:,}".format(int(round(x)))
+
+
+def run_valgrind(exe, out_dir, extra):
+    if shutil.which("valgrind") is None:
+        sys.exit("callgrind_report: valgrind not found")
+    for old in glob.glob(os.path.join(out_dir, "cg.out*")):
+        os.remove(old)
+    cmd = ["valgrind", "--tool=callgrind", "--collect-atstart=no", "--dump-line=no",
+           "--callgrind-out-file=" + os.path.join(out_dir, "cg.out"),
+           exe, "--callgrind", "--csv", os.path.join(out_dir, "calls.csv")] + extra
+    print("$ " + " ".join(cmd), file=sys.stderr)
+    t0 = time.time()
+    with open(os.path.join(out_dir, "valgrind.log"), "w") as log:
+        rc = subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT)
+    print("callgrind run: {:.0f} s, exit status {} (1 = a contract violation, see {})".format(
+        time.time() - t0, rc, os.path.join(out_dir, "calls.csv")), file=sys.stderr)
+    return rc
+
+
+def load_calls(out_dir):
+    """label -> CSV row of cfik_worst_case (status, iterations, ...), when present."""
+    path = os.path.join(out_dir, "calls.csv")
+    if not os.path.exists(path):
+        return {}
+    with open(path) as f:
+        return {row["label"]: row for row in csv.DictReader(f)}
+
+
+def main():
+    here = os.path.dirname(os.path.abspath(__file__))
+    root = os.path.dirname(os.path.dirname(here))
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--exe", default=os.path.join(root, "build", "release", "bench", "cfik_worst_case"))
+    ap.add_argument("--out", default=os.path.join(root, "build", "release", "bench", "callgrind"),
+                    help="directory of the dumps (cleared before a run)")
+    ap.add_argument("--parse-only", action="store_true", help="do not run valgrind; read --out")
+    ap.add_argument("--top", type=int, default=5, help="list the N most expensive calls per table")
+    ap.add_argument("args", nargs=argparse.REMAINDER, help="-- extra arguments for cfik_worst_case")
+    a = ap.parse_args()
+    extra = a.args[1:] if a.args[:1] == ["--"] else a.args
+    os.makedirs(a.out, exist_ok=True)
+    if not a.parse_only:
+        run_valgrind(a.exe, a.out, extra)
+
+    dumps = sorted(glob.glob(os.path.join(a.out, "cg.out.*")), key=dump_number)
+    rows = []
+    for path in dumps:
+        d = read_dump(path)
+        if d is None:
+            continue
+        label, ir = d
+        parts = label.split("/", 2)
+        if len(parts) != 3:
+            continue
+        rows.append((parts[0], parts[1], parts[2], ir))
+    if not rows:
+        sys.exit("callgrind_report: no labelled dumps in " + a.out)
+    calls = load_calls(a.out)
+
+    tables = {}  # (arm, entry, group) -> [(ir, case)]
+    for arm, entry, case, ir in rows:
+        g = group_of(case)
+        tables.setdefault((arm, entry, g), []).append((ir, case))
+        if g != "bound":
+            tables.setdefault((arm, entry, "all (adversarial + normal)"), []).append((ir, case))
+
+    order = {"adversarial": 0, "normal": 1, "all (adversarial + normal)": 2, "bound": 3}
+    keys = sorted(tables, key=lambda k: (k[0], k[1], order.get(k[2], 9)))
+    print("Instructions (Ir) per solver call, callgrind, {} calls.\n".format(len(rows)))
+    print("| arm | entry | group | count | median | p99 | max | max/median | max case (iterations, status) |")
+    print("|---|---|---|---:|---:|---:|---:|---:|---|")
+    for k in keys:
+        v = tables[k]
+        irs = [ir for ir, _ in v]
+        med = median(irs)
+        top_ir, top_case = max(v)
+        info = calls.get("{}/{}/{}".format(k[0], k[1], top_case), {})
+        extra_info = " ({}, {})".format(info["iterations"], info["status"]) if info else ""
+        ratio = top_ir / med if med > 0 else float("inf")
+        print("| {} | {} | {} | {} | {} | {} | {} | {:.2f} | `{}`{} |".format(
+            k[0], k[1], k[2], len(irs), fmt_int(med), fmt_int(nearest_rank(irs, 0.99)), fmt_int(top_ir),
+            ratio, top_case, extra_info))
+    # Per case family (corpus.hpp's `family` column of calls.csv): where the cost comes from.
+    if calls:
+        fam = {}
+        for arm, entry, case, ir in rows:
+            info = calls.get("{}/{}/{}".format(arm, entry, case))
+            if info is None:
+                continue
+            fam.setdefault((arm, entry, info["family"]), []).append((ir, case, info))
+        print("\nPer case family:\n")
+        print("| arm | entry | family | count | median | max | max case (iterations, status) |")
+        print("|---|---|---|---:|---:|---:|---|")
+        for k in sorted(fam):
+            v = fam[k]
+            irs = [ir for ir, _, _ in v]
+            top_ir, top_case, info = max(v, key=lambda t: t[0])
+            print("| {} | {} | {} | {} | {} | {} | `{}` ({}, {}) |".format(
+                k[0], k[1], k[2], len(v), fmt_int(median(irs)), fmt_int(top_ir), top_case,
+                info["iterations"], info["status"]))
+    if a.top > 0:
+        print("\nMost expensive calls per arm, entry point and group (Ir, iterations):\n")
+        for k in keys:
+            if k[2].startswith("all"):
+                continue
+            v = sorted(tables[k], reverse=True)[: a.top]
+            items = []
+            for ir, case in v:
+                info = calls.get("{}/{}/{}".format(k[0], k[1], case), {})
+                it = " {} it".format(info["iterations"]) if info else ""
+                items.append("`{}` {}{}".format(case, fmt_int(ir), it))
+            print("- {}/{}/{}: {}".format(k[0], k[1], k[2], "; ".join(items)))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,143 @@
+// cfik_worst_case: runs every call of the worst-case corpus (corpus.hpp) once, for iiwa7 and
+// baxter_right, and prints one CSV row per call (iterations, restarts, status, the contract).
+//
+//   cfik_worst_case [--callgrind] [--csv FILE] [--arm iiwa7|baxter_right] [--track-steps N]
+//                   [--solves N] [--filter SUBSTRING]
+//
+// --callgrind: each solver call, and nothing else, is a callgrind dump labelled
+// "<arm>/<entry point>/<case>" (bench/worst_case/callgrind_report.py runs and reads them):
+//   CALLGRIND_ZERO_STATS; CALLGRIND_TOGGLE_COLLECT; call; CALLGRIND_TOGGLE_COLLECT;
+//   CALLGRIND_DUMP_STATS_AT(label)
+// The toggles are needed because the report runs valgrind with --collect-atstart=no (so the
+// corpus building, the scene updates and the CSV output are never counted): with collection off,
+// ZERO / DUMP alone would dump zero instructions. Without valgrind/callgrind.h, or outside
+// valgrind, the macros are no-ops. host_ns is one steady_clock reading around the call:
+// informative only (cfik_bench_worst_case is the host timing), meaningless under valgrind.
+// Exit status 1 when any call breaks the contract (the row's `contract` column says how).
+#if defined(__has_include)
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h>
+#define CFIK_HAVE_CALLGRIND 1
+#endif
+#endif
+#ifndef CFIK_HAVE_CALLGRIND
+#define CALLGRIND_ZERO_STATS
+#define CALLGRIND_TOGGLE_COLLECT
+#define CALLGRIND_DUMP_STATS_AT(label) ((void)(label))
+#endif
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "corpus.hpp"
+
+namespace {
+
+using namespace cfik::bench::worst_case;
+using cfik::bench::BaxterRight;
+using cfik::bench::Iiwa7;
+
+struct Options {
+  bool callgrind = false;
+  const char* csv = nullptr;
+  const char* arm = nullptr;  // null: both
+  const char* filter = nullptr;
+  CorpusSize size{};
+};
+
+int usage() {
+  std::fprintf(stderr,
+               "usage: cfik_worst_case [--callgrind] [--csv FILE] [--arm iiwa7|baxter_right] "
+               "[--track-steps N] [--solves N] [--filter SUBSTRING]\n");
+  return 2;
+}
+
+template <class R>
+int run_arm(const Options& opt, std::FILE* csv, int& calls) {
+  const Corpus<R> corpus = make_corpus<R>(opt.size);
+  SolverFor<R> solver;
+  SceneT scene;
+  typename R::Q q_out;
+  int violations = 0;
+  for (const Entry<R>& e : corpus.entries) {
+    const std::string label = corpus.arm + "/" + to_string(e.entry) + "/" + e.name;
+    if (opt.filter && label.find(opt.filter) == std::string::npos) continue;
+    prepare<R>(solver, e, scene);
+    q_out.setConstant(-1e300);  // a value no call may leave behind
+    const auto t0 = std::chrono::steady_clock::now();
+    cfik::SolveResult<double> r;
+    if (opt.callgrind) {
+      CALLGRIND_ZERO_STATS;
+      CALLGRIND_TOGGLE_COLLECT;
+      r = call<R>(solver, e, scene, q_out);
+      CALLGRIND_TOGGLE_COLLECT;
+      CALLGRIND_DUMP_STATS_AT(label.c_str());
+    } else {
+      r = call<R>(solver, e, scene, q_out);
+    }
+    const auto t1 = std::chrono::steady_clock::now();
+    const long long ns = std::chrono::duration_cast<std::chrono::nanoseconds>(t1 - t0).count();
+    const std::string broken = contract_violation<R>(e, r, q_out);
+    violations += !broken.empty();
+    ++calls;
+    if (!broken.empty()) std::fprintf(stderr, "CONTRACT BROKEN %s: %s\n", label.c_str(), broken.c_str());
+    if (csv) {
+      std::fprintf(csv, "%s,%s,%s,%s,%s,%s,%s,%d,%d,%.3e,%.3e,%d,%d,%d,%d,%lld,%s\n", label.c_str(), corpus.arm.c_str(),
+                   to_string(e.entry), e.name.c_str(), e.family.c_str(), to_string(e.group),
+                   cfik::to_string(r.status), r.iterations, r.restarts, r.pos_err_m, r.max_psi, r.pairs_in_region,
+                   scene.sphere_count(), scene.box_count(), scene.cylinder_count(), ns,
+                   broken.empty() ? "ok" : broken.c_str());
+    }
+  }
+  return violations;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options opt;
+  for (int i = 1; i < argc; ++i) {
+    const char* a = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (!std::strcmp(a, "--callgrind")) {
+      opt.callgrind = true;
+    } else if (!std::strcmp(a, "--csv") && has_value) {
+      opt.csv = argv[++i];
+    } else if (!std::strcmp(a, "--arm") && has_value) {
+      opt.arm = argv[++i];
+    } else if (!std::strcmp(a, "--filter") && has_value) {
+      opt.filter = argv[++i];
+    } else if (!std::strcmp(a, "--track-steps") && has_value) {
+      opt.size.track_steps = std::atoi(argv[++i]);
+    } else if (!std::strcmp(a, "--solves") && has_value) {
+      opt.size.solves = std::atoi(argv[++i]);
+    } else {
+      return usage();
+    }
+  }
+  if (opt.size.track_steps < 0 || opt.size.solves < 0) return usage();
+  if (opt.arm && std::strcmp(opt.arm, Iiwa7::kLabel) && std::strcmp(opt.arm, BaxterRight::kLabel)) return usage();
+#ifndef CFIK_HAVE_CALLGRIND
+  if (opt.callgrind) std::fprintf(stderr, "cfik_worst_case: built without valgrind/callgrind.h; --callgrind dumps nothing\n");
+#endif
+  std::FILE* csv = nullptr;
+  if (opt.csv) {
+    csv = !std::strcmp(opt.csv, "-") ? stdout : std::fopen(opt.csv, "w");
+    if (!csv) {
+      std::perror(opt.csv);
+      return 2;
+    }
+    std::fprintf(csv,
+                 "label,arm,entry,case,family,group,status,iterations,restarts,pos_err_m,max_psi,pairs_in_region,"
+                 "spheres,boxes,cylinders,host_ns,contract\n");
+  }
+  int violations = 0, calls = 0;
+  if (!opt.arm || !std::strcmp(opt.arm, Iiwa7::kLabel)) violations += run_arm<Iiwa7>(opt, csv, calls);
+  if (!opt.arm || !std::strcmp(opt.arm, BaxterRight::kLabel)) violations += run_arm<BaxterRight>(opt, csv, calls);
+  if (csv && csv != stdout) std::fclose(csv);
+  std::fprintf(stderr, "cfik_worst_case: %d calls, %d contract violations\n", calls, violations);
+  return violations ? 1 : 0;
+}

@@ -1,0 +1,261 @@
+// The budget contract over the whole worst-case corpus (bench/worst_case/corpus.hpp): every
+// adversarial, bound and normal call of iiwa7 and baxter_right (compact sets, double) stays
+// within its fixed iteration budget and returns a safe output. Never a wall-clock assertion:
+// the timing evidence is docs/timing.md (callgrind instruction counts), this is the bound.
+//   solve: iterations <= max_iterations (1 + max_restarts), restarts <= max_restarts
+//   track: iterations <= 2 * track_iterations (two passes), |q_cmd - q_now| <= vmax dt
+//   both:  output finite and inside the position limits; invalid inputs (NaN / Inf in the
+//          target, in q, in an obstacle; bad dt; q past a limit) return invalid_input with the
+//          input made safe (every finite in-limit joint unchanged: q_cmd == q_now for track)
+// Plus the corpus's own claims: the capacity cases are full, the neighbour-boundary cases
+// straddle the region, the normal track sequence replays to its recorded commands.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "corpus.hpp"
+
+namespace {
+
+namespace wc = cfik::bench::worst_case;
+using cfik::bench::BaxterRight;
+using cfik::bench::Iiwa7;
+
+/// Under the sanitizers (about 300 times slower here): fewer normal steps, and without the
+/// full-capacity bound case (1.5 min alone); every adversarial case and the empty-scene bound
+/// case are kept.
+wc::CorpusSize test_size() {
+  wc::CorpusSize n;
+#ifndef NDEBUG
+  n.track_steps = 60;
+  n.solves = 30;
+  n.bound_capacity_full = false;
+#endif
+  return n;
+}
+
+/// Every call of the corpus, run once per arm (the tests below inspect the results).
+template <class R>
+struct Run {
+  wc::Corpus<R> corpus;
+  std::vector<cfik::SolveResult<double>> result;
+  std::vector<typename R::Q> q_out;
+  std::vector<std::array<int, 3>> counts;  // spheres, boxes, cylinders of the entry's scene
+
+  static const Run& get() {
+    static const Run run = make();
+    return run;
+  }
+
+  static std::string label(const wc::Entry<R>& e) { return std::string(R::kLabel) + "/" + wc::to_string(e.entry) + "/" + e.name; }
+
+ private:
+  static Run make() {
+    Run r;
+    r.corpus = wc::make_corpus<R>(test_size());
+    wc::SolverFor<R> solver;
+    wc::SceneT scene;
+    for (const auto& e : r.corpus.entries) {
+      wc::prepare<R>(solver, e, scene);
+      typename R::Q q_out = R::Q::Constant(std::numeric_limits<double>::quiet_NaN());
+      r.result.push_back(wc::call<R>(solver, e, scene, q_out));
+      r.q_out.push_back(q_out);
+      r.counts.push_back({scene.sphere_count(), scene.box_count(), scene.cylinder_count()});
+    }
+    return r;
+  }
+};
+
+template <class R>
+class WorstCase : public ::testing::Test {};
+using Arms = ::testing::Types<Iiwa7, BaxterRight>;
+TYPED_TEST_SUITE(WorstCase, Arms);
+
+TYPED_TEST(WorstCase, EveryCallStaysWithinItsIterationBudget) {
+  using R = TypeParam;
+  const auto& run = Run<R>::get();
+  for (std::size_t i = 0; i < run.corpus.entries.size(); ++i) {
+    const auto& e = run.corpus.entries[i];
+    const auto& r = run.result[i];
+    const auto& p = e.params;
+    if (e.entry == wc::EntryPoint::solve) {
+      EXPECT_LE(r.iterations, p.max_iterations * (1 + p.max_restarts)) << Run<R>::label(e);
+    } else {
+      EXPECT_LE(r.iterations, 2 * p.track_iterations) << Run<R>::label(e) << " (status " << cfik::to_string(r.status) << ")";
+      EXPECT_EQ(r.restarts, 0) << Run<R>::label(e);
+    }
+    EXPECT_GE(r.iterations, 0) << Run<R>::label(e);
+    EXPECT_GE(r.restarts, 0) << Run<R>::label(e);
+    EXPECT_LE(r.restarts, p.max_restarts) << Run<R>::label(e);
+  }
+}
+
+TYPED_TEST(WorstCase, TheBoundCasesSpendTheWholeSolveBudget) {
+  // With the stall restart off, an unreachable target uses every iteration of every attempt:
+  // the bound is reached, not exceeded.
+  using R = TypeParam;
+  const auto& run = Run<R>::get();
+  int bound_cases = 0;
+  for (std::size_t i = 0; i < run.corpus.entries.size(); ++i) {
+    const auto& e = run.corpus.entries[i];
+    if (e.group != wc::Group::bound) continue;
+    ++bound_cases;
+    EXPECT_EQ(run.result[i].iterations, e.params.max_iterations * (1 + e.params.max_restarts)) << Run<R>::label(e);
+    EXPECT_EQ(run.result[i].restarts, e.params.max_restarts) << Run<R>::label(e);
+  }
+  EXPECT_EQ(bound_cases, test_size().bound_capacity_full ? 2 : 1);
+}
+
+TYPED_TEST(WorstCase, EveryOutputIsFiniteAndInsideThePositionLimits) {
+  using R = TypeParam;
+  const auto& run = Run<R>::get();
+  for (std::size_t i = 0; i < run.corpus.entries.size(); ++i) {
+    const auto& q = run.q_out[i];
+    for (int j = 0; j < R::kDof; ++j) {
+      const auto u = static_cast<std::size_t>(j);
+      ASSERT_TRUE(std::isfinite(q[j])) << Run<R>::label(run.corpus.entries[i]) << " joint " << j;
+      EXPECT_GE(q[j], R::kQMin[u]) << Run<R>::label(run.corpus.entries[i]) << " joint " << j;
+      EXPECT_LE(q[j], R::kQMax[u]) << Run<R>::label(run.corpus.entries[i]) << " joint " << j;
+    }
+  }
+}
+
+TYPED_TEST(WorstCase, EveryTrackOutputIsWithinVmaxDtOfQNow) {
+  using R = TypeParam;
+  const auto& run = Run<R>::get();
+  for (std::size_t i = 0; i < run.corpus.entries.size(); ++i) {
+    const auto& e = run.corpus.entries[i];
+    if (e.entry != wc::EntryPoint::track || e.expect_invalid) continue;
+    for (int j = 0; j < R::kDof; ++j) {
+      const double step_rad = std::abs(run.q_out[i][j] - e.q[j]);
+      EXPECT_LE(step_rad, R::Chain::kVMax[static_cast<std::size_t>(j)] * e.dt_s + 1e-12)
+          << Run<R>::label(e) << " joint " << j;
+    }
+  }
+}
+
+TYPED_TEST(WorstCase, InvalidInputsReturnInvalidInputWithTheInputMadeSafe) {
+  using R = TypeParam;
+  const auto& run = Run<R>::get();
+  int invalid = 0;
+  for (std::size_t i = 0; i < run.corpus.entries.size(); ++i) {
+    const auto& e = run.corpus.entries[i];
+    const auto& r = run.result[i];
+    if (!e.expect_invalid) {
+      EXPECT_NE(r.status, cfik::Status::invalid_input) << Run<R>::label(e);
+      continue;
+    }
+    ++invalid;
+    EXPECT_EQ(r.status, cfik::Status::invalid_input) << Run<R>::label(e);
+    EXPECT_EQ(r.iterations, 0) << Run<R>::label(e);
+    for (int j = 0; j < R::kDof; ++j) {
+      const auto u = static_cast<std::size_t>(j);
+      const bool usable = std::isfinite(e.q[j]) && e.q[j] >= R::kQMin[u] && e.q[j] <= R::kQMax[u];
+      // q_cmd == q_now (track) and q_out == q_seed (solve) wherever the input is usable.
+      if (usable) {
+        EXPECT_EQ(run.q_out[i][j], e.q[j]) << Run<R>::label(e) << " joint " << j;
+      }
+    }
+  }
+  EXPECT_EQ(invalid, 14 * 2 + 3);  // 14 bad inputs x 2 entry points + 3 bad dt (track)
+}
+
+TYPED_TEST(WorstCase, NanObstaclesAreRefusedByTheSceneItself) {
+  // Why the NaN-obstacle cases need PoisonedView: cfik::Scene never stores a NaN.
+  using R = TypeParam;
+  (void)sizeof(R);
+  wc::SceneT scene;
+  cfik::SphereObstacle<double> s;
+  s.radius_m = 0.1;
+  s.p_B.x() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(scene.add_sphere(s), cfik::AddResult::invalid_input);
+  EXPECT_EQ(scene.sphere_count(), 0);
+}
+
+TYPED_TEST(WorstCase, CapacityCasesFillEveryCapacity) {
+  using R = TypeParam;
+  const auto& run = Run<R>::get();
+  int full = 0;
+  for (std::size_t i = 0; i < run.corpus.entries.size(); ++i) {
+    const auto& e = run.corpus.entries[i];
+    if (e.family != "capacity_full" && e.name != "bound_no_stall_unreachable_capacity_full") continue;
+    ++full;
+    EXPECT_EQ(run.counts[i][0], wc::SceneT::kMaxSpheres) << Run<R>::label(e);
+    EXPECT_EQ(run.counts[i][1], wc::SceneT::kMaxBoxes) << Run<R>::label(e);
+    EXPECT_EQ(run.counts[i][2], wc::SceneT::kMaxCylinders) << Run<R>::label(e);
+    // One more of each kind is refused and leaves the scene full.
+    wc::SceneT scene;
+    wc::build_scene<R>(e, scene);
+    cfik::SphereObstacle<double> s;
+    s.radius_m = 0.1;
+    EXPECT_EQ(scene.add_sphere(s), cfik::AddResult::capacity_exceeded);
+    cfik::BoxObstacle<double> b;
+    b.half_extents_m.setConstant(0.1);
+    EXPECT_EQ(scene.add_box(b), cfik::AddResult::capacity_exceeded);
+    cfik::CylinderObstacle<double> c;
+    c.radius_m = c.half_length_m = 0.1;
+    EXPECT_EQ(scene.add_cylinder(c), cfik::AddResult::capacity_exceeded);
+    EXPECT_EQ(scene.sphere_count(), wc::SceneT::kMaxSpheres);
+  }
+  EXPECT_EQ(full, 2 * 5 + (test_size().bound_capacity_full ? 1 : 0));  // 5 cases x 2 entry points + bound
+}
+
+TYPED_TEST(WorstCase, NeighbourBoundaryCasesStraddleTheRegion) {
+  // The *_at_q_* cases converge at iteration 0, so pairs_in_region is counted at the placed
+  // configuration: the obstacle 1 um inside the region adds exactly one pair.
+  using R = TypeParam;
+  const auto& run = Run<R>::get();
+  auto find = [&](wc::EntryPoint ep, const std::string& name) -> std::size_t {
+    for (std::size_t i = 0; i < run.corpus.entries.size(); ++i)
+      if (run.corpus.entries[i].entry == ep && run.corpus.entries[i].name == name) return i;
+    ADD_FAILURE() << "no case " << name;
+    return 0;
+  };
+  const std::pair<wc::EntryPoint, std::string> pairs[] = {{wc::EntryPoint::solve, "nr_static_boundary_at_q_"},
+                                                          {wc::EntryPoint::track, "nr_speed_widened_boundary_at_q_"}};
+  for (const auto& [ep, stem] : pairs) {
+    const auto& in = run.result[find(ep, stem + "inside")];
+    const auto& out = run.result[find(ep, stem + "outside")];
+    EXPECT_EQ(in.status, cfik::Status::converged) << stem;
+    EXPECT_EQ(in.iterations, 0) << stem;
+    EXPECT_EQ(in.pairs_in_region, out.pairs_in_region + 1) << stem;
+  }
+}
+
+TYPED_TEST(WorstCase, NormalTrackStepsReplayTheirRecordedCommands) {
+  // Each normal track step is self-contained: replayed alone, step k commands q_now of step k+1.
+  using R = TypeParam;
+  const auto& run = Run<R>::get();
+  const auto& es = run.corpus.entries;
+  int steps = 0;
+  for (std::size_t i = 0; i + 1 < es.size(); ++i) {
+    if (es[i].family != "normal" || es[i].entry != wc::EntryPoint::track) continue;
+    if (es[i + 1].family != "normal" || es[i + 1].entry != wc::EntryPoint::track) continue;
+    ++steps;
+    EXPECT_EQ(run.q_out[i], es[i + 1].q) << Run<R>::label(es[i]);
+    EXPECT_NE(run.result[i].status, cfik::Status::hold) << Run<R>::label(es[i]);
+  }
+  EXPECT_EQ(steps, test_size().track_steps - 1);
+}
+
+TYPED_TEST(WorstCase, TheCorpusCoversEveryFamilyForBothEntryPoints) {
+  using R = TypeParam;
+  const auto& run = Run<R>::get();
+  std::set<std::string> names;
+  std::set<std::pair<std::string, int>> seen;
+  for (const auto& e : run.corpus.entries) {
+    EXPECT_TRUE(names.insert(std::string(wc::to_string(e.entry)) + "/" + e.name).second) << "duplicate " << e.name;
+    seen.insert({e.family, static_cast<int>(e.entry)});
+  }
+  for (const char* f : {"unreachable", "singular", "limits", "capacity_full", "overlap", "neighbour_boundary",
+                        "fast_obstacle", "invalid", "normal"}) {
+    EXPECT_TRUE(seen.count({f, static_cast<int>(wc::EntryPoint::solve)})) << f;
+    EXPECT_TRUE(seen.count({f, static_cast<int>(wc::EntryPoint::track)})) << f;
+  }
+}
+
+}  // namespace
