@@ -1,8 +1,9 @@
-# The no-heap proof of the solver: hooks on every allocation entry point plus Eigen's runtime
-# guard around thousands of solve/track calls on full scenes. Single-threaded.
+# The no-heap proof of the solver and the control loop: hooks on every allocation entry point
+# plus Eigen's runtime guard around thousands of solve/track calls on full scenes and the loop's
+# cycles on the loopback bus. Single-threaded.
 cfik_add_gtest(cfik_test_nomalloc
   SOURCES nomalloc_test.cpp alloc_hooks.cpp
-  LIBS cfik_firmware
+  LIBS cfik_firmware cfik::hal_loopback
   LABELS nomalloc
   TIMEOUT 120)
 target_compile_definitions(cfik_test_nomalloc PRIVATE EIGEN_RUNTIME_NO_MALLOC)

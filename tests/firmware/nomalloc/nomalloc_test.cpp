@@ -27,11 +27,14 @@ inline void eigen_assert_failed(const char* what) noexcept {
 #include <vector>
 
 #include "alloc_hooks.hpp"
+#include "cfik/control/control_loop.hpp"
 #include "cfik/model/baxter_right.hpp"
 #include "cfik/model/human.hpp"
 #include "cfik/model/iiwa7.hpp"
 #include "cfik/scene.hpp"
 #include "cfik/solver/solver.hpp"
+#include "cfik_hal/clock.hpp"
+#include "cfik_hal/loopback/loopback_bus.hpp"
 
 #ifndef EIGEN_RUNTIME_NO_MALLOC
 #error "EIGEN_RUNTIME_NO_MALLOC must be defined for every TU of this test (CMake compile definition)"
@@ -295,6 +298,51 @@ TEST(NoMalloc, Iiwa7Human38) {
   scene.clear();
   place_human<double>(scene, 0.9, -1.5, M_PI / 2, cfik::Vec3<double>(0, 1, 0), 0.0);
   exercise<Chain, spheres_compact::Set, double>(scene, kHumanSolves, kHumanTracks, true, 0.0, kHumanRestarts, kHumanIterations);
+}
+
+// The control loop's cycle on the loopback bus: read, track with the walking person, write, the
+// counters; including the hold paths (an injected drive fault, a NaN target). The loop, the bus
+// and the targets are set up before arming.
+TEST(NoMalloc, ControlLoopCyclesOnTheLoopbackBus) {
+  using namespace cfik::model::iiwa7;
+  using Loop = cfik::ControlLoop<Chain, spheres_compact::Set, double>;
+  static cfik::Scene<double> scene;
+  scene.clear();
+  cfik::hal::LoopbackBus bus;
+  cfik::hal::BusConfig bc;
+  bc.joint_count = static_cast<std::size_t>(kDof);
+  bc.cycle_period_us = 1000;
+  Eigen::Matrix<double, kDof, 1> q0;
+  for (int j = 0; j < kDof; ++j) {
+    const auto u = static_cast<std::size_t>(j);
+    q0[j] = 0.5 * (kQMin[u] + kQMax[u]) + 0.3;
+    bc.initial_position_rad[j] = q0[j];
+  }
+  ASSERT_EQ(bus.configure(bc), cfik::hal::Result::ok);
+  ASSERT_EQ(bus.activate(), cfik::hal::Result::ok);
+  cfik::hal::SimulatedClock stopwatch;
+  cfik::ControlLoopConfig<double> cfg;
+  cfg.period_us = 1000;
+  Loop loop(bus, stopwatch, cfg);
+  Frames<double> f;
+  link_frames(q0, f);
+  cfik::Target<double> target;
+  target.X_BT.R = f.R_BE;
+  target.X_BT.p = f.p_BE;
+  cfik::Target<double> bad = target;
+  bad.X_BT.p.y() = std::numeric_limits<double>::quiet_NaN();
+  Armed armed;
+  for (int k = 0; k < 600; ++k) {
+    place_human<double>(scene, 0.9, -1.5 + 0.001 * k, M_PI / 2, cfik::Vec3<double>(0, 1, 0), 0.0);
+    target.X_BT.p.x() = f.p_BE.x() + 0.05 * std::sin(0.01 * k);
+    if (k == 200) (void)bus.inject_fault(2, cfik::hal::JointHealth::drive_fault, 0x1000);
+    if (k == 220) (void)bus.clear_fault(2);
+    (void)loop.cycle(static_cast<std::uint64_t>(k) * 1000u, k % 97 == 0 ? bad : target, scene);
+  }
+  EXPECT_NO_HEAP(armed);
+  EXPECT_EQ(loop.counters().cycles, 600u);
+  EXPECT_GE(loop.counters().bus_errors, 1u);
+  EXPECT_GE(loop.counters().invalid_inputs, 1u);
 }
 
 TEST(NoMalloc, Iiwa7FloatFullScene) {
