@@ -176,15 +176,15 @@ inline bool swept_contact_static(const Vec3<S>& p0, const Vec3<S>& dp, S rr, con
   return false;
 }
 
-/// The step's smallest and final gaps of one robot sphere vs one moving obstacle sphere:
-/// relative start offset d0, relative displacement w over the step, contact distance R.
+/// The smallest gap over a step of one robot sphere vs one moving obstacle sphere: relative
+/// start offset d0, relative displacement w over the step (the closest point of the segment
+/// d0 + s w, s in [0, 1]), contact distance R.
 template <typename S>
-inline void swept_gaps(const Vec3<S>& d0, const Vec3<S>& w, S R, S& min_gap, S& end_gap) noexcept {
+inline S swept_min_gap(const Vec3<S>& d0, const Vec3<S>& w, S R) noexcept {
   const S ww = w.squaredNorm();
   S s = ww > S(0) ? -d0.dot(w) / ww : S(0);
   s = s < S(0) ? S(0) : (s > S(1) ? S(1) : s);
-  min_gap = (d0 + s * w).norm() - R;
-  end_gap = (d0 + w).norm() - R;
+  return (d0 + s * w).norm() - R;
 }
 
 /// True when the step p_BS0 -> p_BS1 makes some contact worse than holding (p_BS1 = p_BS0)
@@ -209,9 +209,10 @@ inline bool swept_contact_worse_than_hold(const Eigen::Matrix<S, 3, M>& p_BS0, c
       const S R = r_m + o.radius_m + margin_m;
       const Vec3<S> d0 = p0 - o.p_B;
       const Vec3<S> w_hold = -o.v_B * dt_s;
-      S step_min = S(0), step_end = S(0), hold_min = S(0), hold_end = S(0);
-      swept_gaps<S>(d0, dp + w_hold, R, step_min, step_end);
-      swept_gaps<S>(d0, w_hold, R, hold_min, hold_end);
+      const S step_min = swept_min_gap<S>(d0, dp + w_hold, R);
+      const S hold_min = swept_min_gap<S>(d0, w_hold, R);
+      const S step_end = (d0 + dp + w_hold).norm() - R;
+      const S hold_end = (d0 + w_hold).norm() - R;
       if (step_min <= S(0) && step_min < hold_min - tol) return true;
       if (step_end <= S(0) && step_end < hold_end - tol) return true;
     }
@@ -244,11 +245,8 @@ inline bool swept_contact(const Eigen::Matrix<S, 3, M>& p_BS0, const Eigen::Matr
         if (end_too && (d0 + w).norm() <= R) return true;
         continue;
       }
-      const S ww = w.squaredNorm();
-      if (d0n - R > std::sqrt(ww)) continue;
-      S s = ww > S(0) ? -d0.dot(w) / ww : S(0);
-      s = s < S(0) ? S(0) : (s > S(1) ? S(1) : s);
-      if ((d0 + s * w).norm() <= R) return true;
+      if (d0n - R > w.norm()) continue;  // cannot reach within the step
+      if (swept_min_gap<S>(d0, w, R) <= S(0)) return true;
     }
     if (swept_contact_static(p0, dp, r_m + margin_m, scene, dt_s)) return true;
   }
