@@ -16,6 +16,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.patches import Circle, Polygon  # noqa: E402
 
 
 def read_csv(path):
@@ -34,7 +35,7 @@ def floats(values):
 
 
 def arm_files(folder):
-    skip = {"clearance.csv", "humans.csv"}
+    skip = {"clearance.csv", "humans.csv", "static.csv"}  # the arm names cannot be these (scenario loader)
     return sorted(f for f in os.listdir(folder) if f.endswith(".csv") and f not in skip)
 
 
@@ -112,8 +113,53 @@ def plot_ee_error(folder, arms):
     plt.close(fig)
 
 
+def convex_hull(points):
+    """Andrew's monotone chain: the hull of a box's corner footprints, counter-clockwise."""
+    pts = sorted(set(points))
+    if len(pts) < 3:
+        return pts
+
+    def cross(o, a, b):
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+    lower, upper = [], []
+    for p in pts:
+        while len(lower) >= 2 and cross(lower[-2], lower[-1], p) <= 0:
+            lower.pop()
+        lower.append(p)
+    for p in reversed(pts):
+        while len(upper) >= 2 and cross(upper[-2], upper[-1], p) <= 0:
+            upper.pop()
+        upper.append(p)
+    return lower[:-1] + upper[:-1]
+
+
+def draw_statics(ax, folder):
+    """Tables and other static shapes from static.csv (written by the cell), in grey."""
+    path = os.path.join(folder, "static.csv")
+    if not os.path.exists(path):
+        return
+    _, cols = read_csv(path)
+    shapes = {}
+    for i, name in enumerate(cols["name"]):
+        shapes.setdefault((name, cols["kind"][i]), []).append(
+            (float(cols["x_m"][i]), float(cols["y_m"][i]), float(cols["r_m"][i])))
+    for (name, kind), rows in shapes.items():
+        if kind == "box":
+            hull = convex_hull([(x, y) for x, y, _ in rows])
+            ax.add_patch(Polygon(hull, closed=True, facecolor="0.85", edgecolor="0.4", zorder=0))
+            cx = sum(p[0] for p in hull) / len(hull)
+            cy = sum(p[1] for p in hull) / len(hull)
+            ax.annotate(name, (cx, cy), ha="center", va="center", fontsize=7, color="0.3")
+        else:
+            for x, y, r in rows:
+                ax.add_patch(Circle((x, y), r, facecolor="0.9", edgecolor="0.5", alpha=0.6, zorder=0))
+            ax.annotate(name, (rows[0][0], rows[0][1]), fontsize=7, color="0.3")
+
+
 def plot_top_view(folder, off_folder, arms, humans):
     fig, ax = plt.subplots(figsize=(7, 7))
+    draw_statics(ax, folder)
     for arm_csv in arms:
         _, cols = read_csv(os.path.join(folder, arm_csv))
         line, = ax.plot(floats(cols["ee_x"]), floats(cols["ee_y"]), label=f"{arm_csv[:-4]} end-effector")

@@ -1,10 +1,14 @@
-# Scenario A of the paper (Section 6.1, Figs. 8-10): a person walks toward and past Baxter's
-# right arm while it picks and places boxes on a table. World frame W = Baxter's torso frame.
-# The person's path crosses the arm's workspace, so plain IK (CFIK off) collides.
+# Scenario A of the paper (Section 6.1, Figs. 8-10): a person walks toward Baxter's right arm and
+# away again while the arm picks and places boxes. World frame W = Baxter's torso frame.
+# Layout: a pick table on the arm's right (y <= -0.66) and a place table in front of the torso
+# (y >= 0), with a 0.66 m walkway between them; the arm carries each box across the walkway and
+# the person walks down it, stands at the arm and walks back out. People stay on free floor
+# (never inside a table or the robot; cfik_run notes it, cfik_sweep redraws such draws).
+# Plain IK (CFIK off) tracks its path exactly and hits the person.
 name: paper_a_human
-description: "A person walks toward and past Baxter's right arm while it picks and places."
+description: "A person walks down the walkway between two tables toward Baxter's right arm and back while it carries boxes across the walkway."
 rate_hz: 100
-duration_s: 24
+duration_s: 27
 solver: {tau_s: 2.0, gamma: 0.5, margin_m: 0.02}
 arms:
   - name: right
@@ -15,32 +19,37 @@ arms:
     start_q: [-0.30, -0.90, 1.10, 1.80, -0.60, 1.10, 0.50]
     path:
       - {t: 0.0, q: [-0.30, -0.90, 1.10, 1.80, -0.60, 1.10, 0.50]}
-      - {t: 1.5, xyz: [0.70, -0.50, 0.32], rpy: [3.14159265, 0.0, 2.86]}   # above box 1
-      - {t: 2.5, xyz: [0.70, -0.50, 0.19], rpy: [3.14159265, 0.0, 2.86]}   # grasp box 1
-      - {t: 3.5, xyz: [0.70, -0.50, 0.32], rpy: [3.14159265, 0.0, 2.86]}
-      - {t: 7.0, xyz: [0.78, -0.12, 0.32], rpy: [3.14159265, 0.0, 2.86]}   # above place 1
-      - {t: 8.0, xyz: [0.78, -0.12, 0.19], rpy: [3.14159265, 0.0, 2.86]}   # put box 1 down
-      - {t: 9.0, xyz: [0.78, -0.12, 0.32], rpy: [3.14159265, 0.0, 2.86]}
-      - {t: 12.5, xyz: [0.80, -0.55, 0.32], rpy: [3.14159265, 0.0, 2.86]}  # above box 2
-      - {t: 13.5, xyz: [0.80, -0.55, 0.19], rpy: [3.14159265, 0.0, 2.86]}
-      - {t: 14.5, xyz: [0.80, -0.55, 0.32], rpy: [3.14159265, 0.0, 2.86]}
-      - {t: 18.0, xyz: [0.66, -0.20, 0.32], rpy: [3.14159265, 0.0, 2.86]}  # above place 2
-      - {t: 19.0, xyz: [0.66, -0.20, 0.19], rpy: [3.14159265, 0.0, 2.86]}
-      - {t: 20.0, xyz: [0.66, -0.20, 0.32], rpy: [3.14159265, 0.0, 2.86]}
-      - {t: 23.0, q: [-0.30, -0.90, 1.10, 1.80, -0.60, 1.10, 0.50]}
+      - {t: 1.5, xyz: [0.60, -0.70, 0.32], rpy: [3.14159265, 0.0, 2.86]}   # above box 1
+      - {t: 2.5, xyz: [0.60, -0.70, 0.19], rpy: [3.14159265, 0.0, 2.86]}   # grasp box 1
+      - {t: 3.5, xyz: [0.60, -0.70, 0.32], rpy: [3.14159265, 0.0, 2.86]}
+      - {t: 8.0, xyz: [0.62, 0.10, 0.32], rpy: [3.14159265, 0.0, 2.86]}    # above place 1
+      - {t: 9.0, xyz: [0.62, 0.10, 0.19], rpy: [3.14159265, 0.0, 2.86]}    # put box 1 down
+      - {t: 10.0, xyz: [0.62, 0.10, 0.32], rpy: [3.14159265, 0.0, 2.86]}
+      - {t: 14.5, xyz: [0.66, -0.68, 0.32], rpy: [3.14159265, 0.0, 2.86]}  # above box 2
+      - {t: 15.5, xyz: [0.66, -0.68, 0.19], rpy: [3.14159265, 0.0, 2.86]}
+      - {t: 16.5, xyz: [0.66, -0.68, 0.32], rpy: [3.14159265, 0.0, 2.86]}
+      - {t: 21.0, xyz: [0.55, 0.08, 0.32], rpy: [3.14159265, 0.0, 2.86]}   # above place 2
+      - {t: 22.0, xyz: [0.55, 0.08, 0.19], rpy: [3.14159265, 0.0, 2.86]}
+      - {t: 23.0, xyz: [0.55, 0.08, 0.32], rpy: [3.14159265, 0.0, 2.86]}
+      - {t: 26.0, q: [-0.30, -0.90, 1.10, 1.80, -0.60, 1.10, 0.50]}
+# cfik_sweep: along the walkway the person may stop 0.15 m closer to the robot or 0.3 m further;
+# across it only the few cm the walkway leaves (draws into a table are redrawn anyway).
+sweep: {dx_m: [-0.15, 0.3], dy_m: [-0.06, 0.06], speed: [0.6, 1.6], shift_s: [-1.5, 1.5], scale: [0.9, 1.1]}
 humans:
   - name: person
     avoidance_set: detailed
     clearance_set: detailed
     floor_z: -0.93
     path:
-      - {t: 0.0, x: 2.60, y: -1.80, theta: 2.50}
-      - {t: 7.0, x: 1.10, y: -0.75, theta: 2.50}    # walks toward the arm
-      - {t: 9.0, x: 1.05, y: -0.55, theta: 1.57}    # turns to walk past it
-      - {t: 15.0, x: 1.05, y: 0.90, theta: 1.57}
-      - {t: 24.0, x: 2.20, y: 2.20, theta: 0.80}
+      - {t: 0.0, x: 2.80, y: -0.33, theta: 3.14159265}
+      - {t: 8.0, x: 0.95, y: -0.33, theta: 3.14159265}   # walks down the walkway toward the arm
+      - {t: 10.0, x: 0.85, y: -0.33, theta: 3.14159265}   # steps up to the arm
+      - {t: 12.5, x: 0.85, y: -0.33, theta: 3.14159265}  # stands
+      - {t: 13.5, x: 0.90, y: -0.33, theta: 0.0}         # turns round
+      - {t: 21.0, x: 2.80, y: -0.33, theta: 0.0}         # walks away
 static:
   boxes:
-    - {name: table, pose: {xyz: [0.90, -0.20, -0.25]}, half_extents: [0.30, 0.60, 0.20]}
+    - {name: pick_table, pose: {xyz: [0.70, -0.88, -0.25]}, half_extents: [0.22, 0.22, 0.20]}
+    - {name: place_table, pose: {xyz: [0.70, 0.22, -0.25]}, half_extents: [0.22, 0.22, 0.20]}
   bodies:
     - {name: baxter, model: baxter_body, set: all, ignore_arm_links_upto: 2}

@@ -3,6 +3,9 @@
 // body size) and randomized timing of the plain-IK arms, and reports collisions (target 0),
 // safe holds and the tracking-error distribution. Every run is reproducible from (seed, index):
 // DIR/runs.csv lists each run's draws and results; DIR/summary.json the totals.
+// The draws come from the scenario's `sweep:` ranges (docs/scenario-format.md). A draw that puts a
+// person into a static obstacle (through a table, into the robot's torso) is not physically
+// possible and is redrawn (cfik_cell/free_floor.hpp); runs.csv counts the redraws per run.
 // --report-run R runs only run R of that sweep and writes cfik_run's full report of it into DIR
 // (traces, clearance, summary; plot it with tools/plot/plot_run.py): to look at a collision.
 // Exit status: 0 no collision and no limit violation, 1 otherwise, 2 bad arguments.
@@ -21,6 +24,7 @@
 #include <vector>
 
 #include "cfik_cell/cell.hpp"
+#include "cfik_cell/free_floor.hpp"
 #include "cfik_cell/report.hpp"
 #include "cfik_cell/scenario.hpp"
 
@@ -44,6 +48,7 @@ struct Draw {
 
 struct Outcome {
   Draw draw;
+  int redraws = 0;  ///< draws rejected before this one because a person left the free floor
   int collisions = 0, limit_violations = 0, holds = 0;
   double min_clearance_m = 0, max_ee_error_m = 0, step_us_median = 0;
 };
@@ -68,6 +73,20 @@ cfik::cell::Scenario randomized(const cfik::cell::Scenario& base, const Draw& d,
     }
   }
   return s;
+}
+
+double draw_in(Rng& rng, const cfik::cell::Range& r) { return rng.uniform(r.lo, r.hi); }
+
+Draw draw_once(Rng& rng, const cfik::cell::SweepSpec& sp) {
+  Draw d;
+  d.dx_m = draw_in(rng, sp.dx_m);
+  d.dy_m = draw_in(rng, sp.dy_m);
+  d.speed = draw_in(rng, sp.speed);
+  d.shift_s = draw_in(rng, sp.shift_s);
+  d.scale = draw_in(rng, sp.scale);
+  d.arm_time_scale = draw_in(rng, sp.arm_time_scale);
+  d.arm_shift_s = draw_in(rng, sp.arm_shift_s);
+  return d;
 }
 
 double percentile(std::vector<double> v, double p) {
@@ -113,17 +132,30 @@ int main(int argc, char** argv) {
   }
   if (rate_hz <= 0) rate_hz = base->rate_hz;
 
+  // The scenario's own people must be on free floor, or no draw is meaningful.
+  const double check_dt_s = 1.0 / rate_hz;
+  const cfik::cell::FreeFloorCheck own = cfik::cell::free_floor_gap(*base, check_dt_s);
+  if (own.min_gap_m < 0.0) {
+    std::cerr << "cfik_sweep: " << scenario_path << ": " << own.human << " overlaps " << own.obstacle << " by " << -own.min_gap_m
+              << " m at t = " << own.t_s << " s: people must walk on free floor\n";
+    return 2;
+  }
+  // Each run's draw depends only on (seed, run, attempt), so every run is reproducible alone.
+  constexpr int kMaxAttempts = 1000;
   std::vector<Outcome> outcomes(static_cast<std::size_t>(runs));
   for (long r = 0; r < runs; ++r) {
-    Rng rng{seed * 0x100000001B3ull + static_cast<std::uint64_t>(r)};
-    Draw& d = outcomes[static_cast<std::size_t>(r)].draw;
-    d.dx_m = rng.uniform(-0.3, 0.3);
-    d.dy_m = rng.uniform(-0.3, 0.3);
-    d.speed = rng.uniform(0.6, 1.6);
-    d.shift_s = rng.uniform(-1.5, 1.5);
-    d.scale = rng.uniform(0.9, 1.1);
-    d.arm_time_scale = rng.uniform(0.8, 1.25);
-    d.arm_shift_s = rng.uniform(-1.0, 1.0);
+    Outcome& o = outcomes[static_cast<std::size_t>(r)];
+    for (int attempt = 0;; ++attempt) {
+      if (attempt == kMaxAttempts) {
+        std::cerr << "cfik_sweep: run " << r << ": no draw of " << kMaxAttempts
+                  << " keeps the people on free floor; narrow the scenario's sweep ranges\n";
+        return 2;
+      }
+      Rng rng{seed * 0x100000001B3ull + static_cast<std::uint64_t>(r) + static_cast<std::uint64_t>(attempt) * 0x9E3779B97F4A7C15ull};
+      o.draw = draw_once(rng, base->sweep);
+      if (base->humans.empty() || cfik::cell::free_floor_gap(randomized(*base, o.draw, rate_hz), check_dt_s).min_gap_m >= 0.0) break;
+      ++o.redraws;
+    }
   }
   if (report_run >= 0) {
     if (report_run >= runs) {
@@ -168,19 +200,21 @@ int main(int argc, char** argv) {
 
   std::filesystem::create_directories(out);
   std::ofstream csv(out + "/runs.csv");
-  csv << "run,dx_m,dy_m,speed,shift_s,scale,arm_time_scale,arm_shift_s,collisions,limit_violations,holds,min_clearance_m,max_ee_error_m,step_us_median\n";
+  csv << "run,redraws,dx_m,dy_m,speed,shift_s,scale,arm_time_scale,arm_shift_s,collisions,limit_violations,holds,min_clearance_m,max_ee_error_m,step_us_median\n";
   int collisions = 0, violations = 0, holds = 0, runs_with_holds = 0;
+  long redraws = 0;
   std::vector<double> ee, clearance;
   std::vector<long> colliding;
   for (long r = 0; r < runs; ++r) {
     const Outcome& o = outcomes[static_cast<std::size_t>(r)];
-    csv << r << "," << o.draw.dx_m << "," << o.draw.dy_m << "," << o.draw.speed << "," << o.draw.shift_s << "," << o.draw.scale << ","
+    csv << r << "," << o.redraws << "," << o.draw.dx_m << "," << o.draw.dy_m << "," << o.draw.speed << "," << o.draw.shift_s << "," << o.draw.scale << ","
         << o.draw.arm_time_scale << "," << o.draw.arm_shift_s << "," << o.collisions << "," << o.limit_violations << "," << o.holds << ","
         << o.min_clearance_m << "," << o.max_ee_error_m << "," << o.step_us_median << "\n";
     collisions += o.collisions;
     violations += o.limit_violations;
     holds += o.holds;
     runs_with_holds += o.holds > 0 ? 1 : 0;
+    redraws += o.redraws;
     ee.push_back(o.max_ee_error_m);
     clearance.push_back(o.min_clearance_m);
     if (o.collisions > 0) colliding.push_back(r);
@@ -188,7 +222,7 @@ int main(int argc, char** argv) {
   std::ostringstream j;
   j << "{\n  \"scenario\": \"" << base->name << "\",\n  \"runs\": " << runs << ",\n  \"seed\": " << seed << ",\n  \"rate_hz\": " << rate_hz
     << ",\n  \"collisions\": " << collisions << ",\n  \"runs_with_collision\": " << colliding.size() << ",\n  \"limit_violations\": " << violations
-    << ",\n  \"holds\": " << holds << ",\n  \"runs_with_holds\": " << runs_with_holds << ",\n  \"min_clearance_m\": " << percentile(clearance, 0.0)
+    << ",\n  \"redrawn_off_free_floor\": " << redraws << ",\n  \"holds\": " << holds << ",\n  \"runs_with_holds\": " << runs_with_holds << ",\n  \"min_clearance_m\": " << percentile(clearance, 0.0)
     << ",\n  \"max_ee_error_m\": {\"p50\": " << percentile(ee, 0.5) << ", \"p90\": " << percentile(ee, 0.9) << ", \"p99\": " << percentile(ee, 0.99)
     << ", \"max\": " << percentile(ee, 1.0) << "},\n  \"colliding_runs\": [";
   for (std::size_t i = 0; i < colliding.size() && i < 50; ++i) j << (i ? ", " : "") << colliding[i];

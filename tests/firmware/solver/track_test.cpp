@@ -198,6 +198,84 @@ TYPED_TEST(Track, ObstacleDrivingStraightAtTheArm) {
   EXPECT_GE(clean_runs, runs / 2);
 }
 
+TYPED_TEST(Track, EvadesFromInsideTheMarginOfAStaticSphere) {
+  // The arm's hand sphere sits inside the 5 cm margin of a static sphere (1 cm gap, not
+  // touching) while an obstacle drives straight at it from the other side. Getting out of the
+  // way means moving into that margin: an evading step may use the margin of what it does not
+  // touch, never touch it (docs/solver.md). Before, "no contact worse than holding" counted the
+  // margin, every evasive step looked worse, and the arm held until it was hit.
+  using Arm = TypeParam;
+  using S = typename Arm::S;
+  using Chain = typename Arm::Chain;
+  using Spheres = typename Arm::Spheres;
+  using Sv = cfik::Solver<Chain, Spheres, S>;
+  cfik::SolverParams<S> p;
+  p.margin_m = S(0.05);
+  Sv solver(p);
+  cfik::Rng rng(21);
+  const double dt = 0.01, r_A = 0.08, speed = 0.3, r_S = 0.1, gap0 = 0.01;
+  const int m = Spheres::kSpheres - 1;
+  int runs = 0, clean_runs = 0, holds = 0, evading = 0;  // clean: the moving obstacle never touches
+  for (int t = 0; runs < 12 && t < 400; ++t) {
+    auto q = random_q<Arm>(rng, 0.2);
+    const auto c0 = centres_of<Arm>(q);
+    const Eigen::Vector3d dir = Eigen::Vector3d(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)).normalized();
+    const Eigen::Vector3d p_S = c0.col(m) - dir * (Spheres::kRadius[std::size_t(m)] + r_S + gap0);
+    // Only set-ups where no other arm sphere touches or shares the static sphere's margin.
+    bool usable = true;
+    for (int k = 0; k < Spheres::kSpheres; ++k) {
+      if (k != m && (c0.col(k) - p_S).norm() <= Spheres::kRadius[std::size_t(k)] + r_S + 0.05) usable = false;
+    }
+    if (!usable) continue;
+    ++runs;
+    const auto target = target_of<Arm>(q);
+    Eigen::Vector3d p_A = c0.col(m) + dir * 0.9;
+    const Eigen::Vector3d v_A = -dir * speed;
+    bool hit = false;
+    for (int step = 0; step < static_cast<int>(0.9 / speed / dt); ++step) {
+      cfik::Scene<S> scene;
+      cfik::SphereObstacle<S> moving, fixed;
+      moving.p_B = p_A.cast<S>();
+      moving.v_B = v_A.cast<S>();
+      moving.radius_m = static_cast<S>(r_A);
+      fixed.p_B = p_S.cast<S>();
+      fixed.radius_m = static_cast<S>(r_S);
+      ASSERT_EQ(scene.add_sphere(moving), cfik::AddResult::ok);
+      ASSERT_EQ(scene.add_sphere(fixed), cfik::AddResult::ok);
+      typename Sv::JointVector q_cmd;
+      const auto r = solver.track(target, q, scene, static_cast<S>(dt), q_cmd);
+      ASSERT_NE(r.status, cfik::Status::invalid_input);
+      expect_step_ok<typename Sv::JointVector, Chain>(q, q_cmd, dt);
+      holds += r.status == cfik::Status::hold ? 1 : 0;
+      evading += r.status == cfik::Status::evading ? 1 : 0;
+      // Never into the static sphere itself: brute force over the straight segment of every
+      // robot sphere (the solver's motion model).
+      const auto ca = centres_of<Arm>(q), cb = centres_of<Arm>(q_cmd);
+      for (int k = 0; k < Spheres::kSpheres; ++k) {
+        for (int j = 0; j <= 50; ++j) {
+          const Eigen::Vector3d pk = ca.col(k) + (cb.col(k) - ca.col(k)) * (j / 50.0);
+          ASSERT_GT((pk - p_S).norm(), Spheres::kRadius[std::size_t(k)] + r_S - (sizeof(S) == 8 ? 1e-9 : 1e-5))
+              << "run " << runs << " step " << step << " sphere " << k << " status " << cfik::to_string(r.status);
+        }
+      }
+      for (int k = 0; k < Spheres::kSpheres; ++k) {
+        if ((cb.col(k) - (p_A + v_A * dt)).norm() <= Spheres::kRadius[std::size_t(k)] + r_A) hit = true;
+      }
+      q = q_cmd;
+      p_A += v_A * dt;
+    }
+    if (!hit) ++clean_runs;
+  }
+  ASSERT_EQ(runs, 12);
+  this->RecordProperty("clean_runs", clean_runs);
+  this->RecordProperty("holds", holds);
+  this->RecordProperty("evading_steps", evading);
+  // Measured on this set-up: 5 to 6 of the 12 runs clean for the four arm / scalar types; with
+  // the margin counted (the old rule) 2 to 4, with about 1.5x the holds. The obstacle keeps
+  // coming and can corner the arm against the static sphere, so not every run is clean.
+  EXPECT_GE(clean_runs, 5);
+}
+
 TEST(TrackHold, HoldsWhenNoJointCanLowerPsi) {
   // iiwa7's sphere B is fixed to the base (link 0): an obstacle heading at it keeps psi > 0
   // whatever the joints do, so no step lowers the worst psi: hold, q_cmd = q_now.

@@ -6,3 +6,5 @@ target_compile_definitions(cell_test_scenario_loader PRIVATE CFIK_SOURCE_DIR="${
 cfik_add_gtest(cell_test_geometry SOURCES geometry_test.cpp LIBS cfik_cell LABELS unit)
 cfik_add_gtest(cell_test_paper_scenarios SOURCES paper_scenarios_test.cpp LIBS cfik_cell LABELS scenario TIMEOUT 900)
 target_compile_definitions(cell_test_paper_scenarios PRIVATE CFIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+cfik_add_gtest(cell_test_free_floor SOURCES free_floor_test.cpp LIBS cfik_cell LABELS unit)
+target_compile_definitions(cell_test_free_floor PRIVATE CFIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -77,6 +77,34 @@ TEST(ScenarioLoader, TimesMustIncrease) {
                         "      - {t: 1, q: [0, 0.3, 0, -1.2, 0, 0.9, 0]}\n      - {t: 1, xyz: [0.5, 0, 0.5]}\n"),
                "13", "path[1].t", "must increase");
 }
+TEST(ScenarioLoader, ReservedArmName) {
+  expect_error(replaced(kMinimal, "  - name: a\n", "  - name: static\n"), "5", "arms[0].name", "reserved for a report file");
+}
+TEST(ScenarioLoader, SweepRanges) {
+  std::string error;
+  const auto dflt = cfik::cell::load_scenario(write_temp("ok.yaml", kMinimal), error);
+  ASSERT_TRUE(dflt.has_value()) << error;
+  EXPECT_EQ(dflt->sweep.dx_m.lo, -0.3);  // the documented defaults
+  EXPECT_EQ(dflt->sweep.speed.hi, 1.6);
+  const auto s = cfik::cell::load_scenario(
+      write_temp("sweep.yaml", std::string(kMinimal) + "sweep: {dx_m: [-0.1, 0.2], speed: [0.5, 2], arm_shift_s: [0, 0]}\n"), error);
+  ASSERT_TRUE(s.has_value()) << error;
+  EXPECT_EQ(s->sweep.dx_m.lo, -0.1);
+  EXPECT_EQ(s->sweep.dx_m.hi, 0.2);
+  EXPECT_EQ(s->sweep.speed.lo, 0.5);
+  EXPECT_EQ(s->sweep.arm_shift_s.hi, 0.0);
+  EXPECT_EQ(s->sweep.dy_m.hi, 0.3);  // not given: default
+}
+TEST(ScenarioLoader, SweepErrors) {
+  const std::string base(kMinimal);
+  expect_error(base + "sweep: {dx_m: [0.2, -0.1]}\n", "13", "sweep.dx_m", "lo <= hi");
+  expect_error(base + "sweep: {dx_m: [0.2]}\n", "13", "sweep.dx_m", "expected 2 entries");
+  expect_error(base + "sweep: {speed: [0, 1]}\n", "13", "sweep.speed", "must be > 0");
+  expect_error(base + "sweep: {scale: [-1, 1]}\n", "13", "sweep.scale", "must be > 0");
+  expect_error(base + "sweep: {dz_m: [0, 1]}\n", "13", "sweep.dz_m", "unknown field");
+  expect_error(base + "sweep: {dy_m: [a, 1]}\n", "13", "sweep.dy_m[0]", "expected a number");
+  expect_error(base + "sweep: [1, 2]\n", "13", "sweep", "expected a mapping");
+}
 TEST(ScenarioLoader, BadYaml) { expect_error(std::string(kMinimal) + "  - [unclosed\n", "14", "yaml", ""); }
 TEST(ScenarioLoader, MissingFile) {
   std::string error;

@@ -1,4 +1,5 @@
 #include "cfik_cell/cell.hpp"
+#include "cfik_cell/free_floor.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -101,6 +102,31 @@ RunResult run_cell(const Scenario& sc, bool avoidance, const std::function<void(
     const SphereSetView* set = find_body_set(sc.bodies[b].model, sc.bodies[b].set);
     std::vector<Eigen::Isometry3d> X(1, sc.bodies[b].pose.isometry());
     sphere_centres(*set, X, bodies[b].spheres_W);
+  }
+
+  for (const auto& b : sc.boxes) {
+    StaticOutline o{b.name, "box", {}};
+    const Eigen::Isometry3d X = b.pose.isometry();
+    for (int k = 0; k < 8; ++k) {
+      const Eigen::Vector3d corner((k & 1) ? 1.0 : -1.0, (k & 2) ? 1.0 : -1.0, (k & 4) ? 1.0 : -1.0);
+      const Eigen::Vector3d p = X * corner.cwiseProduct(b.half_extents_m);
+      o.xyr.emplace_back(p.x(), p.y(), 0.0);
+    }
+    res.statics.push_back(o);
+  }
+  for (const auto& c : sc.cylinders) {
+    StaticOutline o{c.name, "cylinder", {}};
+    const Eigen::Isometry3d X = c.pose.isometry();
+    for (double end : {-1.0, 1.0}) {
+      const Eigen::Vector3d p = X * Eigen::Vector3d(0, 0, end * c.half_length_m);
+      o.xyr.emplace_back(p.x(), p.y(), c.radius_m);
+    }
+    res.statics.push_back(o);
+  }
+  for (const auto& b : bodies) {
+    StaticOutline o{b.spec->name, "body", {}};
+    for (const auto& s : b.spheres_W) o.xyr.emplace_back(s.p.x(), s.p.y(), s.r);
+    res.statics.push_back(o);
   }
 
   // Body pairs tracked by the report.
@@ -251,6 +277,12 @@ RunResult run_cell(const Scenario& sc, bool avoidance, const std::function<void(
   for (const auto& p : res.pairs) {
     res.collisions += p.collision_events;
     res.min_clearance_m = std::min(res.min_clearance_m, p.min_clearance_m);
+  }
+  // A person walking through a table or the robot is not a physical test of the arms.
+  const FreeFloorCheck floor = free_floor_gap(sc, dt);
+  if (floor.min_gap_m < 0.0) {
+    res.notes.push_back(floor.human + " walks through " + floor.obstacle + " (overlap " + std::to_string(-floor.min_gap_m) + " m at t = " +
+                        std::to_string(floor.t_s) + " s): the path is not on free floor");
   }
   res.step_us_median = median(step_times);
   res.step_us_max = step_times.empty() ? 0.0 : *std::max_element(step_times.begin(), step_times.end());

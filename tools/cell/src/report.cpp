@@ -90,6 +90,12 @@ bool write_traces(const RunResult& run, const std::string& dir, std::string& err
     cl << "\n";
   }
   if (!write_file(dir + "/clearance.csv", cl.str(), error)) return false;
+  std::ostringstream st;
+  st << "name,kind,x_m,y_m,r_m\n";
+  for (const auto& o : run.statics) {
+    for (const auto& v : o.xyr) st << o.name << "," << o.kind << "," << num(v.x()) << "," << num(v.y()) << "," << num(v.z()) << "\n";
+  }
+  if (!write_file(dir + "/static.csv", st.str(), error)) return false;
   std::ostringstream hu;
   hu << "t_s,human,x_m,y_m,theta_rad\n";
   for (std::size_t h = 0; h < run.human_names.size(); ++h) {

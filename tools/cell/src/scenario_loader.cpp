@@ -161,6 +161,36 @@ HumanSpec human(const YAML::Node& n, const std::string& field) {
   return h;
 }
 
+// A [lo, hi] pair of the sweep block; `positive`: both ends must be > 0 (factors).
+Range range(const YAML::Node& parent, const char* key, Range fallback, bool positive) {
+  const std::string field = std::string("sweep.") + key;
+  YAML::Node n = parent[key];
+  if (!n) return fallback;
+  const std::vector<double> v = numbers(n, field, 2);
+  if (v[0] > v[1]) fail(n, field, "expected [lo, hi] with lo <= hi");
+  if (positive && !(v[0] > 0.0)) fail(n, field, "must be > 0");
+  return {v[0], v[1]};
+}
+
+SweepSpec sweep_spec(const YAML::Node& n) {
+  if (!n.IsMap()) fail(n, "sweep", "expected a mapping");
+  static const std::set<std::string> known = {"dx_m", "dy_m", "speed", "shift_s", "scale", "arm_time_scale", "arm_shift_s"};
+  for (const auto& kv : n) {
+    const std::string key = kv.first.Scalar();
+    if (known.count(key) == 0) fail(kv.first, "sweep." + key, "unknown field");
+  }
+  SweepSpec d;
+  SweepSpec s;
+  s.dx_m = range(n, "dx_m", d.dx_m, false);
+  s.dy_m = range(n, "dy_m", d.dy_m, false);
+  s.speed = range(n, "speed", d.speed, true);
+  s.shift_s = range(n, "shift_s", d.shift_s, false);
+  s.scale = range(n, "scale", d.scale, true);
+  s.arm_time_scale = range(n, "arm_time_scale", d.arm_time_scale, true);
+  s.arm_shift_s = range(n, "arm_shift_s", d.arm_shift_s, false);
+  return s;
+}
+
 Scenario scenario(const YAML::Node& root) {
   Scenario s;
   if (!root.IsMap()) fail(root, "file", "expected a mapping at the top level");
@@ -177,12 +207,18 @@ Scenario scenario(const YAML::Node& root) {
     s.track_iterations = static_cast<int>(number_or(p, "track_iterations", -1, "solver"));
     if (!(s.tau_s > 0)) fail(p["tau_s"], "solver.tau_s", "must be > 0");
   }
+  if (YAML::Node sw = root["sweep"]) s.sweep = sweep_spec(sw);
   const YAML::Node arms = need(root, "arms", "");
   if (!arms.IsSequence() || arms.size() == 0) fail(arms, "arms", "expected a non-empty list");
   std::set<std::string> names;
   for (std::size_t i = 0; i < arms.size(); ++i) {
     s.arms.push_back(arm(arms[i], "arms[" + std::to_string(i) + "]"));
     if (!names.insert(s.arms.back().name).second) fail(arms[i], "arms[" + std::to_string(i) + "].name", "duplicate name");
+    // The report writes <arm>.csv next to these files.
+    static const std::set<std::string> reserved = {"clearance", "humans", "static", "summary", "no_avoidance"};
+    if (reserved.count(s.arms.back().name) != 0) {
+      fail(arms[i]["name"], "arms[" + std::to_string(i) + "].name", "'" + s.arms.back().name + "' is reserved for a report file");
+    }
   }
   if (YAML::Node humans = root["humans"]) {
     for (std::size_t i = 0; i < humans.size(); ++i) s.humans.push_back(human(humans[i], "humans[" + std::to_string(i) + "]"));

@@ -194,12 +194,15 @@ class SolverBase {
   }
 
   // Whether the step q_now -> q makes some contact worse than holding would (the test of an
-  // evading step; swept_contact_worse_than_hold).
+  // evading step; swept_contact_worse_than_hold). Contact here is real contact, without
+  // margin_m: an evading step may use the margin of what it does not touch. Counting the margin
+  // pinned an arm that sat inside the margin of a static sphere (Baxter's torso) while a person
+  // walked into it: every way out moved a millimetre deeper into that margin.
   template <class SceneT>
   bool worse_than_hold_at(const JointVector& q, const SceneT& scene, S dt_s) noexcept {
     Chain::link_frames(q, core_.frames());
     Spheres::centres(core_.frames(), c1_);
-    return swept_contact_worse_than_hold(core_.centres0(), c1_, Spheres::kRadius, scene, dt_s, p_.margin_m, p_.self_owner);
+    return swept_contact_worse_than_hold(core_.centres0(), c1_, Spheres::kRadius, scene, dt_s, S(0), p_.self_owner);
   }
 
 

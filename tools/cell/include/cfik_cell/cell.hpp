@@ -38,6 +38,14 @@ struct BodyPair {
   bool in_collision = false;
 };
 
+/// A static obstacle seen from above, for the report's top view: the xy of a box's 8 corners,
+/// or circles (x, y, radius) for a cylinder's two end caps and a body's spheres.
+struct StaticOutline {
+  std::string name;
+  std::string kind;                   ///< "box", "cylinder", "body"
+  std::vector<Eigen::Vector3d> xyr;   ///< box: corner (x, y, 0); others: circle (x, y, r)
+};
+
 struct RunResult {
   std::string scenario;
   bool avoidance = true;
@@ -46,6 +54,7 @@ struct RunResult {
   std::vector<std::vector<ArmTraceRow>> arm_traces;  ///< [arm][cycle]
   std::vector<std::string> human_names;
   std::vector<std::vector<Eigen::Vector3d>> human_placements;  ///< [human][cycle] (x, y, theta)
+  std::vector<StaticOutline> statics;
   std::vector<BodyPair> pairs;
   std::vector<double> times;
   std::vector<std::vector<double>> clearance;  ///< [cycle][pair]

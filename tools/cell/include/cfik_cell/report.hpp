@@ -1,5 +1,6 @@
-// Writes a run's report folder: per-arm CSV traces, clearance.csv, humans.csv, summary.json and
-// summary.md (with the CFIK-off run side by side when given). Plots are drawn by
+// Writes a run's report folder: per-arm CSV traces, clearance.csv, humans.csv, static.csv
+// (top-view outlines of the static obstacles), summary.json and summary.md (with the CFIK-off
+// run side by side when given). Plots are drawn by
 // tools/plot/plot_run.py from these files. Not real-time code.
 #pragma once
 

@@ -82,6 +82,20 @@ struct BodySpec {
   int ignore_arm_links_upto = -1;
 };
 
+/// A closed interval [lo, hi] that cfik_sweep draws uniformly from.
+struct Range {
+  double lo = 0.0, hi = 0.0;
+};
+
+/// How cfik_sweep randomises a scenario (the optional `sweep:` block; docs/scenario-format.md).
+/// People: every waypoint shifted by (dx, dy), times divided by `speed` and shifted by `shift_s`,
+/// body scaled by `scale`. Plain-IK arms: path times scaled by `arm_time_scale` and shifted by
+/// `arm_shift_s`. CFIK arms keep their task.
+struct SweepSpec {
+  Range dx_m{-0.3, 0.3}, dy_m{-0.3, 0.3}, speed{0.6, 1.6}, shift_s{-1.5, 1.5}, scale{0.9, 1.1};
+  Range arm_time_scale{0.8, 1.25}, arm_shift_s{-1.0, 1.0};
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -97,6 +111,7 @@ struct Scenario {
   double gamma = 0.5;
   double margin_m = 0.0;
   int track_iterations = -1;
+  SweepSpec sweep;
 };
 
 /// Loads and validates a scenario file. On error returns nullopt and sets `error` to
