@@ -8,7 +8,8 @@
 // possible and is redrawn (cfik_cell/free_floor.hpp); runs.csv counts the redraws per run.
 // --report-run R runs only run R of that sweep and writes cfik_run's full report of it into DIR
 // (traces, clearance, summary; plot it with tools/plot/plot_run.py): to look at a collision.
-// Exit status: 0 no collision and no limit violation, 1 otherwise, 2 bad arguments.
+// Exit status: 0 no collision and no limit violation, 1 otherwise, 2 bad arguments or a scenario
+// whose people are not on free floor.
 #include <algorithm>
 #include <atomic>
 #include <cmath>
