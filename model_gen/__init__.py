@@ -5,4 +5,4 @@ Layers: `yaml_nodes` reads YAML keeping line numbers, `model` validates it into 
 folds the constants, `emit` renders the templates. `urdf` imports a URDF chain.
 """
 
-__version__ = "1.0.0"
+__version__ = "1.1.0"

@@ -19,6 +19,15 @@ def _frames_body(model):
     """The statements of link_frames(q, f): every link frame, axis and the end-effector."""
     base, joints, tool = chain.build(model)
     em = Emitter()
+    # sin and cos of every joint angle in one call, padded to an even count so that the
+    # vectorised loop of detail::sincos (two doubles per SSE2 / NEON register) has no remainder.
+    n = len(joints)
+    n_pad = n + n % 2
+    lanes = [f"q[{i}]" for i in range(n)] + ["S(0)"] * (n_pad - n)
+    em.raw(f"const std::array<S, {n_pad}> q_all = {{{', '.join(lanes)}}};")
+    em.raw(f"std::array<S, {n_pad}> sin_q;")
+    em.raw(f"std::array<S, {n_pad}> cos_q;")
+    em.raw("detail::sincos(q_all, sin_q, cos_q);")
     r_prev = _const_matrix(base.r)
     p_prev = [Poly.const(x) for x in base.p]
     writes = []
@@ -42,8 +51,8 @@ def _frames_body(model):
                 o = o + r_prev[a][b].scaled(j.pre.p[b])
             writes.append(f"f.w_BJ[{i - 1}]({a}) = {w.code()};")
             writes.append(f"f.p_BJ[{i - 1}]({a}) = {o.code()};")
-        em.raw(f"const S c{i} = std::cos(q[{i - 1}]);")
-        em.raw(f"const S s{i} = std::sin(q[{i - 1}]);")
+        em.raw(f"const S c{i} = cos_q[{i - 1}];")
+        em.raw(f"const S s{i} = sin_q[{i - 1}];")
         c, s = Poly.var(f"c{i}"), Poly.var(f"s{i}")
         lf = j.local
         lr = [[em.bind(f"L{i}_{a}{b}", Poly.const(lf.r0[a][b]) + c.scaled(lf.rc[a][b]) + s.scaled(lf.rs[a][b]))

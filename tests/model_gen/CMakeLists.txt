@@ -7,6 +7,8 @@
 #   model_gen_urdf_import       import-urdf of data/iiwa7.urdf: its FK and Jacobian vs iiwa7's DH
 #   model_gen_jacobian_fd       geometric, point and sphere Jacobians vs central differences
 #   model_gen_float_double      float vs double agreement (compiled with the strict warnings)
+#   model_gen_sincos            detail::sincos (the generated FK's sin/cos) vs libm: max ulp error,
+#                               out-of-range, Inf, NaN, signed zero (strict warnings)
 #   model_gen_golden_iiwa7      the generated iiwa7.hpp is byte-identical to golden/iiwa7.hpp
 #   model_gen_errors_py         malformed model files and URDFs: exit 2, FILE:LINE: FIELD: message
 #   model_gen_codegen_py        generated code structure: unrolled, sin/cos once per joint
@@ -41,8 +43,10 @@ cfik_add_gtest(model_gen_fk_oracle SOURCES fk_oracle_test.cpp LIBS ${_mg_libs} L
 cfik_add_gtest(model_gen_urdf_import SOURCES urdf_import_test.cpp LIBS ${_mg_libs} LABELS unit)
 cfik_add_gtest(model_gen_jacobian_fd SOURCES jacobian_fd_test.cpp LIBS ${_mg_libs} LABELS unit)
 cfik_add_gtest(model_gen_float_double SOURCES float_double_test.cpp LIBS ${_mg_libs} LABELS unit)
+cfik_add_gtest(model_gen_sincos SOURCES sincos_test.cpp LIBS ${_mg_libs} LABELS unit)
 # The generated headers must stay clean under the firmware's warnings, for float and double.
 cfik_strict_warnings(model_gen_float_double)
+cfik_strict_warnings(model_gen_sincos)
 
 if(CFIK_WITH_KDL)
   find_package(orocos_kdl REQUIRED)

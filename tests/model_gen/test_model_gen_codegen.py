@@ -1,8 +1,9 @@
 """Structure of the generated code (ctest: model_gen_codegen_py).
 
 Issue 2 asks for generated kinematics that exploit the model's constants: unrolled, no loops over
-a runtime DH table, sin and cos once per joint, and a reproducible banner (generated, do not
-edit, the model file's hash, the generator version; no dates, no absolute paths). This checks
+a runtime DH table, sin and cos once per joint (one batched detail::sincos call for all joints),
+and a reproducible banner (generated, do not edit, the model file's hash, the generator version;
+no dates, no absolute paths). This checks
 the text of every arm header: the product models, the modified-DH test models and a URDF
 import (convention `chain`).
 
@@ -28,7 +29,7 @@ from model_gen import emit, model, urdf  # noqa: E402
 HERE = os.path.dirname(os.path.abspath(__file__))
 PRODUCT_MODELS = sorted(glob.glob(os.path.join(REPO, "model_gen", "models", "*.yaml")))
 TEST_MODELS = sorted(glob.glob(os.path.join(HERE, "data", "*.yaml")))
-ALLOWED_INCLUDES = {"<array>", "<cmath>", "<Eigen/Core>", "<Eigen/Geometry>"}
+ALLOWED_INCLUDES = {"<array>", "<cmath>", "<cstddef>", "<cstdint>", "<cstring>", "<Eigen/Core>", "<Eigen/Geometry>"}
 
 
 def function_body(text, signature_start):
@@ -82,16 +83,42 @@ class GeneratedCode(unittest.TestCase):
         self.assertTrue(any(m.kind == "body" for _, m, _ in self.headers))
 
     def test_sin_and_cos_once_per_joint_in_link_frames(self):
+        # One call of detail::sincos for all joints (padded to an even lane count), then each
+        # c_i / s_i bound once from its lane; libm's sin/cos only in detail::sincos's fallback.
         for path, m, text in self.arms:
             with self.subTest(model=m.name):
                 body = function_body(text, "inline void link_frames(")
+                n_pad = m.dof + m.dof % 2
+                lanes = [f"q[{i}]" for i in range(m.dof)] + ["S(0)"] * (n_pad - m.dof)
+                self.assertIn(f"const std::array<S, {n_pad}> q_all = {{{', '.join(lanes)}}};", body)
+                self.assertEqual(body.count("detail::sincos("), 1)
+                self.assertIn("detail::sincos(q_all, sin_q, cos_q);", body)
                 for i in range(m.dof):
-                    self.assertEqual(body.count(f"std::cos(q[{i}])"), 1, f"cos(q[{i}])")
-                    self.assertEqual(body.count(f"std::sin(q[{i}])"), 1, f"sin(q[{i}])")
-                trig = re.findall(r"\bstd::(sin|cos|tan|atan2|sqrt)\(", body)
-                self.assertEqual(len(trig), 2 * m.dof, "only one sin and one cos per joint")
-                # ... and nowhere else in the header.
-                self.assertEqual(len(re.findall(r"\b(?:std::)?(?:sin|cos)\(", text)), 2 * m.dof)
+                    self.assertEqual(body.count(f"cos_q[{i}]"), 1, f"cos_q[{i}]")
+                    self.assertEqual(body.count(f"sin_q[{i}]"), 1, f"sin_q[{i}]")
+                    self.assertIn(f"const S c{i + 1} = cos_q[{i}];", body)
+                    self.assertIn(f"const S s{i + 1} = sin_q[{i}];", body)
+                self.assertEqual(len(re.findall(r"\b(?:sin|cos)_q\[", body)), 2 * m.dof, "padding lanes unused")
+                self.assertNotRegex(body, r"\bstd::(sin|cos|tan|atan2|sqrt)\(")
+                # ... and libm's sin and cos once each in the whole header, in the fallback.
+                sincos = function_body(text, "inline void sincos(")
+                self.assertEqual(len(re.findall(r"\bstd::(?:sin|cos)\(", text)), 2)
+                self.assertEqual(len(re.findall(r"\bstd::(?:sin|cos)\(", sincos)), 2)
+
+    def test_detail_namespace_is_the_same_in_every_header(self):
+        # tests/model_gen/sincos_test.cpp checks one copy (iiwa7's); the others must be identical.
+        # Each copy lives in cfik::model::<name>::detail, so two headers in one translation unit
+        # cannot clash.
+        blocks = set()
+        for path, m, text in self.arms:
+            with self.subTest(model=m.name):
+                match = re.search(r"^namespace detail \{\n.*?^\}  // namespace detail\n", text, re.M | re.S)
+                self.assertIsNotNone(match)
+                before = text[:match.start()]
+                self.assertIn(f"namespace cfik::model::{m.name} {{", before)
+                self.assertNotIn(f"}}  // namespace cfik::model::{m.name}", before)
+                blocks.add(match.group(0))
+        self.assertEqual(len(blocks), 1)
 
     def test_no_loops_over_a_dh_table(self):
         table = re.compile(r"\bk(DhA|DhAlpha|DhD|DhOffset|OriginXyz|OriginRpy|Axis|Offset|X_B0|X_NE)\b")
@@ -108,8 +135,13 @@ class GeneratedCode(unittest.TestCase):
                 # its declaration (and in Chain's aliases, which are not tables).
                 for name in ("kDhA", "kDhAlpha", "kDhD", "kDhOffset", "kOriginXyz", "kOriginRpy", "kAxis"):
                     self.assertLessEqual(len(re.findall(rf"\b{name}\b", text)), 1, name)
-                # The one loop of the header is point_jacobian's, over the columns of a runtime link.
-                loops = re.findall(r"\bfor \(", text)
+                # Outside detail::sincos (loops over its N lanes only), the one loop of the header is
+                # point_jacobian's, over the columns of a runtime link.
+                sincos = function_body(text, "inline void sincos(")
+                lane_loops = re.findall(r"\bfor \(([^)]*)\)", sincos)
+                self.assertTrue(lane_loops)
+                self.assertEqual(set(lane_loops), {"std::size_t i = 0; i < N; ++i"})
+                loops = re.findall(r"\bfor \(", text.replace(sincos, ""))
                 self.assertEqual(len(loops), 1)
                 self.assertIn("for (int j = 0; j < kDof; ++j)",
                               function_body(text, "inline void point_jacobian("))
