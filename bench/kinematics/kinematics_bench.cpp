@@ -10,7 +10,9 @@
 //                                 JntToCart for all segment frames, one JntToJac per link that
 //                                 carries spheres, then per sphere frame * centre and
 //                                 changeRefPoint of that link's Jacobian
-//   baseline/sincos_x7            sin and cos of 7 angles: the libm floor of any 7-joint FK
+//   baseline/sincos_x7            sin and cos of 7 angles with libm (std::sin, std::cos)
+//   baseline/sincos_x7_generated  the same with detail::sincos, the one call of the generated
+//                                 link_frames (7 angles padded to 8)
 //
 // Every iteration takes the next q of a ring of 1024 random configurations inside the limits, so
 // nothing can be constant-folded or hoisted out of the loop, and every output goes through
@@ -197,8 +199,8 @@ void kdl_spheres(benchmark::State& state) {
   state.counters["spheres"] = Set::kSpheres;
 }
 
-/// The floor under any FK of a 7-joint arm: sin and cos of 7 varying angles (libm; GCC merges
-/// each pair into one sincos call, as it does in the generated link_frames).
+/// sin and cos of 7 varying angles with libm (GCC merges each pair into one sincos call): what
+/// the generated link_frames paid before detail::sincos.
 void baseline_sincos7(benchmark::State& state) {
   const auto ring = make_ring<cfik::model::iiwa7::Chain>();
   std::size_t i = 0;
@@ -211,6 +213,21 @@ void baseline_sincos7(benchmark::State& state) {
       cs(j, 1) = std::sin(qj);
     }
     benchmark::DoNotOptimize(cs);
+  }
+}
+
+/// The same 7 angles through detail::sincos, as the generated link_frames calls it.
+void baseline_sincos7_generated(benchmark::State& state) {
+  const auto ring = make_ring<cfik::model::iiwa7::Chain>();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto& q = ring[i++ & (kRing - 1)];
+    const std::array<double, 8> x = {q[0], q[1], q[2], q[3], q[4], q[5], q[6], 0.0};
+    std::array<double, 8> s;
+    std::array<double, 8> c;
+    cfik::model::iiwa7::detail::sincos(x, s, c);
+    benchmark::DoNotOptimize(s);
+    benchmark::DoNotOptimize(c);
   }
 }
 
@@ -234,6 +251,7 @@ int main(int argc, char** argv) {
   register_model<BaxterRight>();
   register_model<Iiwa7>();
   benchmark::RegisterBenchmark("baseline/sincos_x7", baseline_sincos7);
+  benchmark::RegisterBenchmark("baseline/sincos_x7_generated", baseline_sincos7_generated);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
