@@ -168,6 +168,21 @@ inline void sincos(const std::array<S, N>& x, std::array<S, N>& s, std::array<S,
   }
 }
 
+/// out = w x (p - o), written entry by entry into any 3-vector expression (a column of a
+/// Jacobian). Eigen's cross() returns a temporary 3-vector, which GCC assembled into 16-byte
+/// stores through the stack, stalling on store forwarding once per column. out must not alias
+/// w. Real-time safe: yes.
+template <typename S, typename P, typename Out>
+inline void cross_diff(const Eigen::Matrix<S, 3, 1>& w, const P& p, const Eigen::Matrix<S, 3, 1>& o,
+                       Out&& out) noexcept {
+  const S d0 = p(0) - o(0);
+  const S d1 = p(1) - o(1);
+  const S d2 = p(2) - o(2);
+  out(0) = w(1) * d2 - w(2) * d1;
+  out(1) = w(2) * d0 - w(0) * d2;
+  out(2) = w(0) * d1 - w(1) * d0;
+}
+
 }  // namespace detail
 
 /// All link frames, joint axes and the end-effector at q. Real-time safe: yes.
@@ -406,19 +421,19 @@ inline void ee_pose(const JointVector<S>& q, Eigen::Matrix<S, 4, 4>& X_BE) noexc
 /// Real-time safe: yes.
 template <typename S>
 inline void jacobian(const Frames<S>& f, Jacobian<S>& J) noexcept {
-  J.template block<3, 1>(0, 0) = f.w_BJ[0].cross(f.p_BE - f.p_BJ[0]);
+  detail::cross_diff(f.w_BJ[0], f.p_BE, f.p_BJ[0], J.template block<3, 1>(0, 0));
   J.template block<3, 1>(3, 0) = f.w_BJ[0];
-  J.template block<3, 1>(0, 1) = f.w_BJ[1].cross(f.p_BE - f.p_BJ[1]);
+  detail::cross_diff(f.w_BJ[1], f.p_BE, f.p_BJ[1], J.template block<3, 1>(0, 1));
   J.template block<3, 1>(3, 1) = f.w_BJ[1];
-  J.template block<3, 1>(0, 2) = f.w_BJ[2].cross(f.p_BE - f.p_BJ[2]);
+  detail::cross_diff(f.w_BJ[2], f.p_BE, f.p_BJ[2], J.template block<3, 1>(0, 2));
   J.template block<3, 1>(3, 2) = f.w_BJ[2];
-  J.template block<3, 1>(0, 3) = f.w_BJ[3].cross(f.p_BE - f.p_BJ[3]);
+  detail::cross_diff(f.w_BJ[3], f.p_BE, f.p_BJ[3], J.template block<3, 1>(0, 3));
   J.template block<3, 1>(3, 3) = f.w_BJ[3];
-  J.template block<3, 1>(0, 4) = f.w_BJ[4].cross(f.p_BE - f.p_BJ[4]);
+  detail::cross_diff(f.w_BJ[4], f.p_BE, f.p_BJ[4], J.template block<3, 1>(0, 4));
   J.template block<3, 1>(3, 4) = f.w_BJ[4];
-  J.template block<3, 1>(0, 5) = f.w_BJ[5].cross(f.p_BE - f.p_BJ[5]);
+  detail::cross_diff(f.w_BJ[5], f.p_BE, f.p_BJ[5], J.template block<3, 1>(0, 5));
   J.template block<3, 1>(3, 5) = f.w_BJ[5];
-  J.template block<3, 1>(0, 6) = f.w_BJ[6].cross(f.p_BE - f.p_BJ[6]);
+  detail::cross_diff(f.w_BJ[6], f.p_BE, f.p_BJ[6], J.template block<3, 1>(0, 6));
   J.template block<3, 1>(3, 6) = f.w_BJ[6];
 }
 
@@ -437,7 +452,7 @@ inline void point_jacobian(const Frames<S>& f, int link, const Eigen::Matrix<S, 
                            PositionJacobian<S>& J_BP) noexcept {
   for (int j = 0; j < kDof; ++j) {
     if (j < link) {
-      J_BP.col(j) = f.w_BJ[static_cast<std::size_t>(j)].cross(p_BP - f.p_BJ[static_cast<std::size_t>(j)]);
+      detail::cross_diff(f.w_BJ[static_cast<std::size_t>(j)], p_BP, f.p_BJ[static_cast<std::size_t>(j)], J_BP.col(j));
     } else {
       J_BP.col(j).setZero();
     }
@@ -499,32 +514,32 @@ inline void centres(const Frames<S>& f, Centres<S>& p_BS) noexcept {
 template <typename S>
 inline void jacobians(const Frames<S>& f, const Centres<S>& p_BS, CentreJacobians<S>& J_BS) noexcept {
   J_BS[0].template rightCols<7>().setZero();
-  J_BS[1].col(0) = f.w_BJ[0].cross(p_BS.col(1) - f.p_BJ[0]);
+  detail::cross_diff(f.w_BJ[0], p_BS.col(1), f.p_BJ[0], J_BS[1].col(0));
   J_BS[1].template rightCols<6>().setZero();
-  J_BS[2].col(0) = f.w_BJ[0].cross(p_BS.col(2) - f.p_BJ[0]);
-  J_BS[2].col(1) = f.w_BJ[1].cross(p_BS.col(2) - f.p_BJ[1]);
+  detail::cross_diff(f.w_BJ[0], p_BS.col(2), f.p_BJ[0], J_BS[2].col(0));
+  detail::cross_diff(f.w_BJ[1], p_BS.col(2), f.p_BJ[1], J_BS[2].col(1));
   J_BS[2].template rightCols<5>().setZero();
-  J_BS[3].col(0) = f.w_BJ[0].cross(p_BS.col(3) - f.p_BJ[0]);
-  J_BS[3].col(1) = f.w_BJ[1].cross(p_BS.col(3) - f.p_BJ[1]);
-  J_BS[3].col(2) = f.w_BJ[2].cross(p_BS.col(3) - f.p_BJ[2]);
+  detail::cross_diff(f.w_BJ[0], p_BS.col(3), f.p_BJ[0], J_BS[3].col(0));
+  detail::cross_diff(f.w_BJ[1], p_BS.col(3), f.p_BJ[1], J_BS[3].col(1));
+  detail::cross_diff(f.w_BJ[2], p_BS.col(3), f.p_BJ[2], J_BS[3].col(2));
   J_BS[3].template rightCols<4>().setZero();
-  J_BS[4].col(0) = f.w_BJ[0].cross(p_BS.col(4) - f.p_BJ[0]);
-  J_BS[4].col(1) = f.w_BJ[1].cross(p_BS.col(4) - f.p_BJ[1]);
-  J_BS[4].col(2) = f.w_BJ[2].cross(p_BS.col(4) - f.p_BJ[2]);
-  J_BS[4].col(3) = f.w_BJ[3].cross(p_BS.col(4) - f.p_BJ[3]);
+  detail::cross_diff(f.w_BJ[0], p_BS.col(4), f.p_BJ[0], J_BS[4].col(0));
+  detail::cross_diff(f.w_BJ[1], p_BS.col(4), f.p_BJ[1], J_BS[4].col(1));
+  detail::cross_diff(f.w_BJ[2], p_BS.col(4), f.p_BJ[2], J_BS[4].col(2));
+  detail::cross_diff(f.w_BJ[3], p_BS.col(4), f.p_BJ[3], J_BS[4].col(3));
   J_BS[4].template rightCols<3>().setZero();
-  J_BS[5].col(0) = f.w_BJ[0].cross(p_BS.col(5) - f.p_BJ[0]);
-  J_BS[5].col(1) = f.w_BJ[1].cross(p_BS.col(5) - f.p_BJ[1]);
-  J_BS[5].col(2) = f.w_BJ[2].cross(p_BS.col(5) - f.p_BJ[2]);
-  J_BS[5].col(3) = f.w_BJ[3].cross(p_BS.col(5) - f.p_BJ[3]);
-  J_BS[5].col(4) = f.w_BJ[4].cross(p_BS.col(5) - f.p_BJ[4]);
+  detail::cross_diff(f.w_BJ[0], p_BS.col(5), f.p_BJ[0], J_BS[5].col(0));
+  detail::cross_diff(f.w_BJ[1], p_BS.col(5), f.p_BJ[1], J_BS[5].col(1));
+  detail::cross_diff(f.w_BJ[2], p_BS.col(5), f.p_BJ[2], J_BS[5].col(2));
+  detail::cross_diff(f.w_BJ[3], p_BS.col(5), f.p_BJ[3], J_BS[5].col(3));
+  detail::cross_diff(f.w_BJ[4], p_BS.col(5), f.p_BJ[4], J_BS[5].col(4));
   J_BS[5].template rightCols<2>().setZero();
-  J_BS[6].col(0) = f.w_BJ[0].cross(p_BS.col(6) - f.p_BJ[0]);
-  J_BS[6].col(1) = f.w_BJ[1].cross(p_BS.col(6) - f.p_BJ[1]);
-  J_BS[6].col(2) = f.w_BJ[2].cross(p_BS.col(6) - f.p_BJ[2]);
-  J_BS[6].col(3) = f.w_BJ[3].cross(p_BS.col(6) - f.p_BJ[3]);
-  J_BS[6].col(4) = f.w_BJ[4].cross(p_BS.col(6) - f.p_BJ[4]);
-  J_BS[6].col(5) = f.w_BJ[5].cross(p_BS.col(6) - f.p_BJ[5]);
+  detail::cross_diff(f.w_BJ[0], p_BS.col(6), f.p_BJ[0], J_BS[6].col(0));
+  detail::cross_diff(f.w_BJ[1], p_BS.col(6), f.p_BJ[1], J_BS[6].col(1));
+  detail::cross_diff(f.w_BJ[2], p_BS.col(6), f.p_BJ[2], J_BS[6].col(2));
+  detail::cross_diff(f.w_BJ[3], p_BS.col(6), f.p_BJ[3], J_BS[6].col(3));
+  detail::cross_diff(f.w_BJ[4], p_BS.col(6), f.p_BJ[4], J_BS[6].col(4));
+  detail::cross_diff(f.w_BJ[5], p_BS.col(6), f.p_BJ[5], J_BS[6].col(5));
   J_BS[6].template rightCols<1>().setZero();
 }
 
@@ -590,87 +605,87 @@ template <typename S>
 inline void jacobians(const Frames<S>& f, const Centres<S>& p_BS, CentreJacobians<S>& J_BS) noexcept {
   J_BS[0].template rightCols<7>().setZero();
   J_BS[1].template rightCols<7>().setZero();
-  J_BS[2].col(0) = f.w_BJ[0].cross(p_BS.col(2) - f.p_BJ[0]);
+  detail::cross_diff(f.w_BJ[0], p_BS.col(2), f.p_BJ[0], J_BS[2].col(0));
   J_BS[2].template rightCols<6>().setZero();
-  J_BS[3].col(0) = f.w_BJ[0].cross(p_BS.col(3) - f.p_BJ[0]);
+  detail::cross_diff(f.w_BJ[0], p_BS.col(3), f.p_BJ[0], J_BS[3].col(0));
   J_BS[3].template rightCols<6>().setZero();
-  J_BS[4].col(0) = f.w_BJ[0].cross(p_BS.col(4) - f.p_BJ[0]);
+  detail::cross_diff(f.w_BJ[0], p_BS.col(4), f.p_BJ[0], J_BS[4].col(0));
   J_BS[4].template rightCols<6>().setZero();
-  J_BS[5].col(0) = f.w_BJ[0].cross(p_BS.col(5) - f.p_BJ[0]);
-  J_BS[5].col(1) = f.w_BJ[1].cross(p_BS.col(5) - f.p_BJ[1]);
+  detail::cross_diff(f.w_BJ[0], p_BS.col(5), f.p_BJ[0], J_BS[5].col(0));
+  detail::cross_diff(f.w_BJ[1], p_BS.col(5), f.p_BJ[1], J_BS[5].col(1));
   J_BS[5].template rightCols<5>().setZero();
-  J_BS[6].col(0) = f.w_BJ[0].cross(p_BS.col(6) - f.p_BJ[0]);
-  J_BS[6].col(1) = f.w_BJ[1].cross(p_BS.col(6) - f.p_BJ[1]);
+  detail::cross_diff(f.w_BJ[0], p_BS.col(6), f.p_BJ[0], J_BS[6].col(0));
+  detail::cross_diff(f.w_BJ[1], p_BS.col(6), f.p_BJ[1], J_BS[6].col(1));
   J_BS[6].template rightCols<5>().setZero();
-  J_BS[7].col(0) = f.w_BJ[0].cross(p_BS.col(7) - f.p_BJ[0]);
-  J_BS[7].col(1) = f.w_BJ[1].cross(p_BS.col(7) - f.p_BJ[1]);
+  detail::cross_diff(f.w_BJ[0], p_BS.col(7), f.p_BJ[0], J_BS[7].col(0));
+  detail::cross_diff(f.w_BJ[1], p_BS.col(7), f.p_BJ[1], J_BS[7].col(1));
   J_BS[7].template rightCols<5>().setZero();
-  J_BS[8].col(0) = f.w_BJ[0].cross(p_BS.col(8) - f.p_BJ[0]);
-  J_BS[8].col(1) = f.w_BJ[1].cross(p_BS.col(8) - f.p_BJ[1]);
-  J_BS[8].col(2) = f.w_BJ[2].cross(p_BS.col(8) - f.p_BJ[2]);
+  detail::cross_diff(f.w_BJ[0], p_BS.col(8), f.p_BJ[0], J_BS[8].col(0));
+  detail::cross_diff(f.w_BJ[1], p_BS.col(8), f.p_BJ[1], J_BS[8].col(1));
+  detail::cross_diff(f.w_BJ[2], p_BS.col(8), f.p_BJ[2], J_BS[8].col(2));
   J_BS[8].template rightCols<4>().setZero();
-  J_BS[9].col(0) = f.w_BJ[0].cross(p_BS.col(9) - f.p_BJ[0]);
-  J_BS[9].col(1) = f.w_BJ[1].cross(p_BS.col(9) - f.p_BJ[1]);
-  J_BS[9].col(2) = f.w_BJ[2].cross(p_BS.col(9) - f.p_BJ[2]);
+  detail::cross_diff(f.w_BJ[0], p_BS.col(9), f.p_BJ[0], J_BS[9].col(0));
+  detail::cross_diff(f.w_BJ[1], p_BS.col(9), f.p_BJ[1], J_BS[9].col(1));
+  detail::cross_diff(f.w_BJ[2], p_BS.col(9), f.p_BJ[2], J_BS[9].col(2));
   J_BS[9].template rightCols<4>().setZero();
-  J_BS[10].col(0) = f.w_BJ[0].cross(p_BS.col(10) - f.p_BJ[0]);
-  J_BS[10].col(1) = f.w_BJ[1].cross(p_BS.col(10) - f.p_BJ[1]);
-  J_BS[10].col(2) = f.w_BJ[2].cross(p_BS.col(10) - f.p_BJ[2]);
+  detail::cross_diff(f.w_BJ[0], p_BS.col(10), f.p_BJ[0], J_BS[10].col(0));
+  detail::cross_diff(f.w_BJ[1], p_BS.col(10), f.p_BJ[1], J_BS[10].col(1));
+  detail::cross_diff(f.w_BJ[2], p_BS.col(10), f.p_BJ[2], J_BS[10].col(2));
   J_BS[10].template rightCols<4>().setZero();
-  J_BS[11].col(0) = f.w_BJ[0].cross(p_BS.col(11) - f.p_BJ[0]);
-  J_BS[11].col(1) = f.w_BJ[1].cross(p_BS.col(11) - f.p_BJ[1]);
-  J_BS[11].col(2) = f.w_BJ[2].cross(p_BS.col(11) - f.p_BJ[2]);
-  J_BS[11].col(3) = f.w_BJ[3].cross(p_BS.col(11) - f.p_BJ[3]);
+  detail::cross_diff(f.w_BJ[0], p_BS.col(11), f.p_BJ[0], J_BS[11].col(0));
+  detail::cross_diff(f.w_BJ[1], p_BS.col(11), f.p_BJ[1], J_BS[11].col(1));
+  detail::cross_diff(f.w_BJ[2], p_BS.col(11), f.p_BJ[2], J_BS[11].col(2));
+  detail::cross_diff(f.w_BJ[3], p_BS.col(11), f.p_BJ[3], J_BS[11].col(3));
   J_BS[11].template rightCols<3>().setZero();
-  J_BS[12].col(0) = f.w_BJ[0].cross(p_BS.col(12) - f.p_BJ[0]);
-  J_BS[12].col(1) = f.w_BJ[1].cross(p_BS.col(12) - f.p_BJ[1]);
-  J_BS[12].col(2) = f.w_BJ[2].cross(p_BS.col(12) - f.p_BJ[2]);
-  J_BS[12].col(3) = f.w_BJ[3].cross(p_BS.col(12) - f.p_BJ[3]);
+  detail::cross_diff(f.w_BJ[0], p_BS.col(12), f.p_BJ[0], J_BS[12].col(0));
+  detail::cross_diff(f.w_BJ[1], p_BS.col(12), f.p_BJ[1], J_BS[12].col(1));
+  detail::cross_diff(f.w_BJ[2], p_BS.col(12), f.p_BJ[2], J_BS[12].col(2));
+  detail::cross_diff(f.w_BJ[3], p_BS.col(12), f.p_BJ[3], J_BS[12].col(3));
   J_BS[12].template rightCols<3>().setZero();
-  J_BS[13].col(0) = f.w_BJ[0].cross(p_BS.col(13) - f.p_BJ[0]);
-  J_BS[13].col(1) = f.w_BJ[1].cross(p_BS.col(13) - f.p_BJ[1]);
-  J_BS[13].col(2) = f.w_BJ[2].cross(p_BS.col(13) - f.p_BJ[2]);
-  J_BS[13].col(3) = f.w_BJ[3].cross(p_BS.col(13) - f.p_BJ[3]);
+  detail::cross_diff(f.w_BJ[0], p_BS.col(13), f.p_BJ[0], J_BS[13].col(0));
+  detail::cross_diff(f.w_BJ[1], p_BS.col(13), f.p_BJ[1], J_BS[13].col(1));
+  detail::cross_diff(f.w_BJ[2], p_BS.col(13), f.p_BJ[2], J_BS[13].col(2));
+  detail::cross_diff(f.w_BJ[3], p_BS.col(13), f.p_BJ[3], J_BS[13].col(3));
   J_BS[13].template rightCols<3>().setZero();
-  J_BS[14].col(0) = f.w_BJ[0].cross(p_BS.col(14) - f.p_BJ[0]);
-  J_BS[14].col(1) = f.w_BJ[1].cross(p_BS.col(14) - f.p_BJ[1]);
-  J_BS[14].col(2) = f.w_BJ[2].cross(p_BS.col(14) - f.p_BJ[2]);
-  J_BS[14].col(3) = f.w_BJ[3].cross(p_BS.col(14) - f.p_BJ[3]);
-  J_BS[14].col(4) = f.w_BJ[4].cross(p_BS.col(14) - f.p_BJ[4]);
+  detail::cross_diff(f.w_BJ[0], p_BS.col(14), f.p_BJ[0], J_BS[14].col(0));
+  detail::cross_diff(f.w_BJ[1], p_BS.col(14), f.p_BJ[1], J_BS[14].col(1));
+  detail::cross_diff(f.w_BJ[2], p_BS.col(14), f.p_BJ[2], J_BS[14].col(2));
+  detail::cross_diff(f.w_BJ[3], p_BS.col(14), f.p_BJ[3], J_BS[14].col(3));
+  detail::cross_diff(f.w_BJ[4], p_BS.col(14), f.p_BJ[4], J_BS[14].col(4));
   J_BS[14].template rightCols<2>().setZero();
-  J_BS[15].col(0) = f.w_BJ[0].cross(p_BS.col(15) - f.p_BJ[0]);
-  J_BS[15].col(1) = f.w_BJ[1].cross(p_BS.col(15) - f.p_BJ[1]);
-  J_BS[15].col(2) = f.w_BJ[2].cross(p_BS.col(15) - f.p_BJ[2]);
-  J_BS[15].col(3) = f.w_BJ[3].cross(p_BS.col(15) - f.p_BJ[3]);
-  J_BS[15].col(4) = f.w_BJ[4].cross(p_BS.col(15) - f.p_BJ[4]);
+  detail::cross_diff(f.w_BJ[0], p_BS.col(15), f.p_BJ[0], J_BS[15].col(0));
+  detail::cross_diff(f.w_BJ[1], p_BS.col(15), f.p_BJ[1], J_BS[15].col(1));
+  detail::cross_diff(f.w_BJ[2], p_BS.col(15), f.p_BJ[2], J_BS[15].col(2));
+  detail::cross_diff(f.w_BJ[3], p_BS.col(15), f.p_BJ[3], J_BS[15].col(3));
+  detail::cross_diff(f.w_BJ[4], p_BS.col(15), f.p_BJ[4], J_BS[15].col(4));
   J_BS[15].template rightCols<2>().setZero();
-  J_BS[16].col(0) = f.w_BJ[0].cross(p_BS.col(16) - f.p_BJ[0]);
-  J_BS[16].col(1) = f.w_BJ[1].cross(p_BS.col(16) - f.p_BJ[1]);
-  J_BS[16].col(2) = f.w_BJ[2].cross(p_BS.col(16) - f.p_BJ[2]);
-  J_BS[16].col(3) = f.w_BJ[3].cross(p_BS.col(16) - f.p_BJ[3]);
-  J_BS[16].col(4) = f.w_BJ[4].cross(p_BS.col(16) - f.p_BJ[4]);
+  detail::cross_diff(f.w_BJ[0], p_BS.col(16), f.p_BJ[0], J_BS[16].col(0));
+  detail::cross_diff(f.w_BJ[1], p_BS.col(16), f.p_BJ[1], J_BS[16].col(1));
+  detail::cross_diff(f.w_BJ[2], p_BS.col(16), f.p_BJ[2], J_BS[16].col(2));
+  detail::cross_diff(f.w_BJ[3], p_BS.col(16), f.p_BJ[3], J_BS[16].col(3));
+  detail::cross_diff(f.w_BJ[4], p_BS.col(16), f.p_BJ[4], J_BS[16].col(4));
   J_BS[16].template rightCols<2>().setZero();
-  J_BS[17].col(0) = f.w_BJ[0].cross(p_BS.col(17) - f.p_BJ[0]);
-  J_BS[17].col(1) = f.w_BJ[1].cross(p_BS.col(17) - f.p_BJ[1]);
-  J_BS[17].col(2) = f.w_BJ[2].cross(p_BS.col(17) - f.p_BJ[2]);
-  J_BS[17].col(3) = f.w_BJ[3].cross(p_BS.col(17) - f.p_BJ[3]);
-  J_BS[17].col(4) = f.w_BJ[4].cross(p_BS.col(17) - f.p_BJ[4]);
-  J_BS[17].col(5) = f.w_BJ[5].cross(p_BS.col(17) - f.p_BJ[5]);
+  detail::cross_diff(f.w_BJ[0], p_BS.col(17), f.p_BJ[0], J_BS[17].col(0));
+  detail::cross_diff(f.w_BJ[1], p_BS.col(17), f.p_BJ[1], J_BS[17].col(1));
+  detail::cross_diff(f.w_BJ[2], p_BS.col(17), f.p_BJ[2], J_BS[17].col(2));
+  detail::cross_diff(f.w_BJ[3], p_BS.col(17), f.p_BJ[3], J_BS[17].col(3));
+  detail::cross_diff(f.w_BJ[4], p_BS.col(17), f.p_BJ[4], J_BS[17].col(4));
+  detail::cross_diff(f.w_BJ[5], p_BS.col(17), f.p_BJ[5], J_BS[17].col(5));
   J_BS[17].template rightCols<1>().setZero();
-  J_BS[18].col(0) = f.w_BJ[0].cross(p_BS.col(18) - f.p_BJ[0]);
-  J_BS[18].col(1) = f.w_BJ[1].cross(p_BS.col(18) - f.p_BJ[1]);
-  J_BS[18].col(2) = f.w_BJ[2].cross(p_BS.col(18) - f.p_BJ[2]);
-  J_BS[18].col(3) = f.w_BJ[3].cross(p_BS.col(18) - f.p_BJ[3]);
-  J_BS[18].col(4) = f.w_BJ[4].cross(p_BS.col(18) - f.p_BJ[4]);
-  J_BS[18].col(5) = f.w_BJ[5].cross(p_BS.col(18) - f.p_BJ[5]);
+  detail::cross_diff(f.w_BJ[0], p_BS.col(18), f.p_BJ[0], J_BS[18].col(0));
+  detail::cross_diff(f.w_BJ[1], p_BS.col(18), f.p_BJ[1], J_BS[18].col(1));
+  detail::cross_diff(f.w_BJ[2], p_BS.col(18), f.p_BJ[2], J_BS[18].col(2));
+  detail::cross_diff(f.w_BJ[3], p_BS.col(18), f.p_BJ[3], J_BS[18].col(3));
+  detail::cross_diff(f.w_BJ[4], p_BS.col(18), f.p_BJ[4], J_BS[18].col(4));
+  detail::cross_diff(f.w_BJ[5], p_BS.col(18), f.p_BJ[5], J_BS[18].col(5));
   J_BS[18].template rightCols<1>().setZero();
-  J_BS[19].col(0) = f.w_BJ[0].cross(p_BS.col(19) - f.p_BJ[0]);
-  J_BS[19].col(1) = f.w_BJ[1].cross(p_BS.col(19) - f.p_BJ[1]);
-  J_BS[19].col(2) = f.w_BJ[2].cross(p_BS.col(19) - f.p_BJ[2]);
-  J_BS[19].col(3) = f.w_BJ[3].cross(p_BS.col(19) - f.p_BJ[3]);
-  J_BS[19].col(4) = f.w_BJ[4].cross(p_BS.col(19) - f.p_BJ[4]);
-  J_BS[19].col(5) = f.w_BJ[5].cross(p_BS.col(19) - f.p_BJ[5]);
-  J_BS[19].col(6) = f.w_BJ[6].cross(p_BS.col(19) - f.p_BJ[6]);
+  detail::cross_diff(f.w_BJ[0], p_BS.col(19), f.p_BJ[0], J_BS[19].col(0));
+  detail::cross_diff(f.w_BJ[1], p_BS.col(19), f.p_BJ[1], J_BS[19].col(1));
+  detail::cross_diff(f.w_BJ[2], p_BS.col(19), f.p_BJ[2], J_BS[19].col(2));
+  detail::cross_diff(f.w_BJ[3], p_BS.col(19), f.p_BJ[3], J_BS[19].col(3));
+  detail::cross_diff(f.w_BJ[4], p_BS.col(19), f.p_BJ[4], J_BS[19].col(4));
+  detail::cross_diff(f.w_BJ[5], p_BS.col(19), f.p_BJ[5], J_BS[19].col(5));
+  detail::cross_diff(f.w_BJ[6], p_BS.col(19), f.p_BJ[6], J_BS[19].col(6));
 }
 
 /// The set as a type, for code written once over any generated model.
