@@ -20,6 +20,12 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+// detail::sincos rounds with the sum x 2/pi + 1.5 2^52, which needs IEEE double arithmetic
+// evaluated in double: -ffast-math would fold it away, x87 excess precision would break it.
+#if defined(__FAST_MATH__) || (defined(__FLT_EVAL_METHOD__) && __FLT_EVAL_METHOD__ != 0)
+#error "cfik generated kinematics need IEEE double arithmetic (no -ffast-math, FLT_EVAL_METHOD 0)"
+#endif
+
 // Frames: B = the model's base frame, L = link frame k (k = 0..n, 0 = fixed base), J = joint
 // axis j, E = end-effector, S = sphere centre, P = named point. Every function below writes
 // into caller-owned fixed-size Eigen objects and allocates nothing. Real-time safe: yes.
