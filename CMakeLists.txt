@@ -14,6 +14,12 @@ option(CFIK_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CFIK_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(CFIK_BUILD_TOOLS "Build the command-line tools (cfik_run, cfik_sweep, drive sim)" ON)
 option(CFIK_BUILD_HAL "Build the HAL backends" ON)
+# OFF: only the libraries and the tests; no cfik_run, cfik_sweep, cfik_drive_sim, cfik_can_run,
+# cfik_step_host (the debug preset: none of its tests runs them). cfik_can_replay stays: a unit
+# test runs it.
+option(CFIK_BUILD_PROGRAMS "Build the command-line programs (with CFIK_BUILD_TOOLS, and the host step program)" ON)
+option(CFIK_FUZZ "Build the libFuzzer target (host clang++) and its test, label fuzz" ON)
+option(CFIK_FIRMWARE_CHECK "Compile every firmware header with the strict warnings as errors (cfik_firmware_check)" ON)
 option(CFIK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CFIK_WITH_KDL "Use orocos KDL as a test oracle and benchmark peer (never in firmware)" ON)
 

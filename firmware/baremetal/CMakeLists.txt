@@ -2,8 +2,12 @@
 #   cfik_step_program   the logic, built with the firmware's strict warnings
 #   cfik_m7_step        cortex-m7 toolchain only: the QEMU mps2-an500 image cfik_m7_step.elf,
 #                       checked for heap/exception symbols after linking (CfikBaremetal.cmake)
-#   cfik_step_host      every other build: the same logic printing to stdout, the reference
-#                       that tools/cross-test compares the Cortex-M7 output against
+#   cfik_step_host      every other build with CFIK_BUILD_PROGRAMS: the same logic printing to
+#                       stdout, the reference that tools/cross-test compares the Cortex-M7 output
+#                       against (and, under qemu-user, the ARM-Linux builds' own cfik_step_host)
+if(NOT CMAKE_SYSTEM_NAME STREQUAL "Generic" AND NOT CFIK_BUILD_PROGRAMS)
+  return()
+endif()
 add_library(cfik_step_program STATIC console.cpp step_program.cpp)
 target_include_directories(cfik_step_program PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(cfik_step_program PUBLIC cfik_firmware)

@@ -10,41 +10,46 @@ target_include_directories(can_test_csp_faults PRIVATE ${CMAKE_CURRENT_SOURCE_DI
 
 # libFuzzer: the build's compiler is g++, so the fuzzer is built by clang++ directly from the
 # pure hal sources (no OS code) plus the target. Found at configure time; when clang's
-# libFuzzer is missing the test prints why and is reported as skipped (exit 77).
-find_program(CFIK_CLANGXX NAMES clang++ clang++-14)
-set(_fuzz_ok FALSE)
-if(CFIK_CLANGXX)
-  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fuzz_probe.cpp
-       "extern \"C\" int LLVMFuzzerTestOneInput(const unsigned char*, unsigned long) { return 0; }\n")
-  execute_process(COMMAND ${CFIK_CLANGXX} -fsanitize=fuzzer ${CMAKE_CURRENT_BINARY_DIR}/fuzz_probe.cpp
-                          -o ${CMAKE_CURRENT_BINARY_DIR}/fuzz_probe
-                  RESULT_VARIABLE _probe_rc OUTPUT_QUIET ERROR_QUIET)
-  if(_probe_rc EQUAL 0)
-    set(_fuzz_ok TRUE)
+# libFuzzer is missing the test prints why and is reported as skipped (exit 77). The fuzzer is a
+# host program (the host's clang, the host's libFuzzer): a cross build has no such test, the
+# native release build runs it. CFIK_FUZZ=OFF (the debug preset, which does not run label fuzz)
+# leaves it out too.
+if(CFIK_FUZZ AND NOT CMAKE_CROSSCOMPILING)
+  find_program(CFIK_CLANGXX NAMES clang++ clang++-14)
+  set(_fuzz_ok FALSE)
+  if(CFIK_CLANGXX)
+    file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fuzz_probe.cpp
+         "extern \"C\" int LLVMFuzzerTestOneInput(const unsigned char*, unsigned long) { return 0; }\n")
+    execute_process(COMMAND ${CFIK_CLANGXX} -fsanitize=fuzzer ${CMAKE_CURRENT_BINARY_DIR}/fuzz_probe.cpp
+                            -o ${CMAKE_CURRENT_BINARY_DIR}/fuzz_probe
+                    RESULT_VARIABLE _probe_rc OUTPUT_QUIET ERROR_QUIET)
+    if(_probe_rc EQUAL 0)
+      set(_fuzz_ok TRUE)
+    endif()
   endif()
+  if(_fuzz_ok)
+    get_target_property(_co_sources cfik_hal_canopen SOURCES)
+    set(_co_dir ${PROJECT_SOURCE_DIR}/hal/canopen)
+    set(_srcs ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_csp_master.cpp)
+    foreach(s IN LISTS _co_sources)
+      list(APPEND _srcs ${_co_dir}/${s})
+    endforeach()
+    set(_fuzzer ${CMAKE_CURRENT_BINARY_DIR}/fuzz_csp_master_bin)
+    add_custom_command(OUTPUT ${_fuzzer}
+      COMMAND ${CFIK_CLANGXX} -std=c++17 -O2 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+              -I${PROJECT_SOURCE_DIR}/hal/include -I${_co_dir}/include -I${_co_dir} ${_srcs} -o ${_fuzzer}
+      DEPENDS ${_srcs} COMMENT "clang++ libFuzzer: fuzz_csp_master" VERBATIM)
+    add_custom_target(can_fuzz_csp_master_build ALL DEPENDS ${_fuzzer})
+    add_test(NAME can_fuzz_csp_master
+             COMMAND ${CMAKE_COMMAND} -DFUZZER=${_fuzzer} -DCORPUS=${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus
+                     -DMIN_RUNS=1000000 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.cmake)
+  else()
+    add_test(NAME can_fuzz_csp_master
+             COMMAND sh -c "echo 'SKIP: clang++ with libFuzzer not found (apt-get install clang libclang-rt-14-dev)'; exit 77")
+    set_tests_properties(can_fuzz_csp_master PROPERTIES SKIP_RETURN_CODE 77)
+  endif()
+  set_tests_properties(can_fuzz_csp_master PROPERTIES LABELS fuzz TIMEOUT 200)
 endif()
-if(_fuzz_ok)
-  get_target_property(_co_sources cfik_hal_canopen SOURCES)
-  set(_co_dir ${PROJECT_SOURCE_DIR}/hal/canopen)
-  set(_srcs ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_csp_master.cpp)
-  foreach(s IN LISTS _co_sources)
-    list(APPEND _srcs ${_co_dir}/${s})
-  endforeach()
-  set(_fuzzer ${CMAKE_CURRENT_BINARY_DIR}/fuzz_csp_master_bin)
-  add_custom_command(OUTPUT ${_fuzzer}
-    COMMAND ${CFIK_CLANGXX} -std=c++17 -O2 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-            -I${PROJECT_SOURCE_DIR}/hal/include -I${_co_dir}/include -I${_co_dir} ${_srcs} -o ${_fuzzer}
-    DEPENDS ${_srcs} COMMENT "clang++ libFuzzer: fuzz_csp_master" VERBATIM)
-  add_custom_target(can_fuzz_csp_master_build ALL DEPENDS ${_fuzzer})
-  add_test(NAME can_fuzz_csp_master
-           COMMAND ${CMAKE_COMMAND} -DFUZZER=${_fuzzer} -DCORPUS=${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus
-                   -DMIN_RUNS=1000000 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.cmake)
-else()
-  add_test(NAME can_fuzz_csp_master
-           COMMAND sh -c "echo 'SKIP: clang++ with libFuzzer not found (apt-get install clang libclang-rt-14-dev)'; exit 77")
-  set_tests_properties(can_fuzz_csp_master PROPERTIES SKIP_RETURN_CODE 77)
-endif()
-set_tests_properties(can_fuzz_csp_master PROPERTIES LABELS fuzz TIMEOUT 200)
 
 if(TARGET cfik_drive_sim AND TARGET cfik_bus_config)
   cfik_add_gtest(can_test_vcan_bus SOURCES test_vcan_bus.cpp
@@ -61,8 +66,8 @@ endif()
 if(TARGET cfik_can_log AND TARGET cfik_can_replay)
   cfik_add_gtest(can_test_can_log SOURCES test_can_log.cpp LIBS cfik_can_log cfik::hal_memory_bus)
   add_test(NAME can_replay_unreadable_log
-           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/replay_unreadable.sh $<TARGET_FILE:cfik_can_replay>
-                   ${CMAKE_CURRENT_BINARY_DIR}/garbage_only.log)
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/replay_unreadable.sh ${CMAKE_CURRENT_BINARY_DIR}/garbage_only.log
+                   ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:cfik_can_replay>)
   set_tests_properties(can_replay_unreadable_log PROPERTIES LABELS unit TIMEOUT 30)
 endif()
 

@@ -42,9 +42,10 @@ cfik_add_gtest(model_gen_fk_check_values SOURCES fk_check_values_test.cpp LIBS $
 cfik_add_gtest(model_gen_fk_oracle SOURCES fk_oracle_test.cpp LIBS ${_mg_libs} LABELS unit)
 cfik_add_gtest(model_gen_urdf_import SOURCES urdf_import_test.cpp LIBS ${_mg_libs} LABELS unit)
 cfik_add_gtest(model_gen_jacobian_fd SOURCES jacobian_fd_test.cpp LIBS ${_mg_libs} LABELS unit)
-cfik_add_gtest(model_gen_float_double SOURCES float_double_test.cpp LIBS ${_mg_libs} LABELS unit)
-cfik_add_gtest(model_gen_sincos SOURCES sincos_test.cpp LIBS ${_mg_libs} LABELS unit)
-# The generated headers must stay clean under the firmware's warnings, for float and double.
+# The generated headers must stay clean under the firmware's warnings, for float and double
+# (-Wpedantic makes the tests' precompiled header unusable here: NO_PCH).
+cfik_add_gtest(model_gen_float_double SOURCES float_double_test.cpp LIBS ${_mg_libs} LABELS unit NO_PCH)
+cfik_add_gtest(model_gen_sincos SOURCES sincos_test.cpp LIBS ${_mg_libs} LABELS unit NO_PCH)
 cfik_strict_warnings(model_gen_float_double)
 cfik_strict_warnings(model_gen_sincos)
 

@@ -1,7 +1,7 @@
 # cfik_can_run: a scenario with one arm on the CANopen CSP master over SocketCAN against
 # cfik_drive_sim (docs/can-bus.md). Needs SocketCAN and the cell; cfik_cell is defined in
 # tools/cell, added after this folder: linked by name, no TARGET check.
-if(NOT TARGET cfik_hal_socketcan OR NOT TARGET cfik_can_log)
+if(NOT CFIK_BUILD_PROGRAMS OR NOT TARGET cfik_hal_socketcan OR NOT TARGET cfik_can_log)
   return()
 endif()
 add_executable(cfik_can_run main.cpp)

@@ -5,7 +5,7 @@ target_include_directories(cfik_drive_sim_core PUBLIC include)
 target_link_libraries(cfik_drive_sim_core PUBLIC cfik_hal_canopen)
 cfik_default_warnings(cfik_drive_sim_core)
 
-if(TARGET cfik_hal_socketcan AND TARGET cfik_bus_config)
+if(CFIK_BUILD_PROGRAMS AND TARGET cfik_hal_socketcan AND TARGET cfik_bus_config)
   add_executable(cfik_drive_sim src/main.cpp)
   target_link_libraries(cfik_drive_sim PRIVATE cfik_drive_sim_core cfik_bus_config cfik_hal_socketcan)
   set_target_properties(cfik_drive_sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")

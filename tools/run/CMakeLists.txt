@@ -1,3 +1,6 @@
+if(NOT CFIK_BUILD_PROGRAMS)
+  return()
+endif()
 add_executable(cfik_run main.cpp)
 target_link_libraries(cfik_run PRIVATE cfik_cell)
 target_compile_definitions(cfik_run PRIVATE CFIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

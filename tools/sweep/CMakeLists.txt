@@ -1,3 +1,6 @@
+if(NOT CFIK_BUILD_PROGRAMS)
+  return()
+endif()
 find_package(Threads REQUIRED)
 add_executable(cfik_sweep main.cpp)
 target_link_libraries(cfik_sweep PRIVATE cfik_cell Threads::Threads)

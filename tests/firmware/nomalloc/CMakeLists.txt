@@ -5,7 +5,8 @@ cfik_add_gtest(cfik_test_nomalloc
   SOURCES nomalloc_test.cpp alloc_hooks.cpp
   LIBS cfik_firmware cfik::hal_loopback
   LABELS nomalloc
-  TIMEOUT 120)
+  TIMEOUT 120
+  NO_PCH)  # EIGEN_RUNTIME_NO_MALLOC must reach Eigen's headers
 target_compile_definitions(cfik_test_nomalloc PRIVATE EIGEN_RUNTIME_NO_MALLOC)
 # The counting hooks must see the allocations the compiler could otherwise fold away.
 target_compile_options(cfik_test_nomalloc PRIVATE -fno-builtin-malloc -fno-builtin-free)

@@ -92,8 +92,9 @@ struct Lcg {
 };
 
 // Release: thousands of calls (1,700 per human scene, 220 per full scene). Debug (ASan, -O0,
-// about 30x slower): a few dozen, so the binary stays under 20 s; the code paths are the same.
-#ifdef NDEBUG
+// about 30x slower) and qemu-user (CFIK_TEST_EMULATED, the ARM-Linux cross builds): a few dozen,
+// so the binary stays under 20 s; the code paths are the same.
+#if defined(NDEBUG) && !defined(CFIK_TEST_EMULATED)
 constexpr int kHumanSolves = 200, kHumanTracks = 1500, kFullSolves = 20, kFullTracks = 200;
 constexpr int kFullRestarts = 1, kFullIterations = 10, kFullTrackIterations = 8;
 constexpr int kHumanRestarts = 4, kHumanIterations = 40;

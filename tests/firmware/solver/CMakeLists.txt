@@ -6,12 +6,37 @@
 #   cfik_solver_property_test  random scenes: limits, velocity limits, brute-force geometry
 #   cfik_solver_section52_test the paper's Section 5.2 example (Baxter right arm)
 #   cfik_solver_worst_case_test the budget contract over bench/worst_case's corpus (both arms)
-file(GLOB _solver_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp")
-foreach(_src IN LISTS _solver_tests)
-  get_filename_component(_name "${_src}" NAME_WE)
-  cfik_add_gtest(cfik_solver_${_name} SOURCES ${_src} LIBS cfik_firmware LABELS unit)
+#
+# One binary, cfik_solver_tests, compiled as one translation unit (UNITY_BUILD): every file
+# instantiates the same Solver<arm, spheres, float/double> and its Eigen expressions, which is
+# nearly all of a file's compile time, so one unit compiles them once instead of seven times.
+# Each file stays its own ctest test (the names above), selected by its gtest suites.
+set(_solver_test_files solve track invalid gradient property section52 worst_case)
+set(_solver_test_sources)
+foreach(_f IN LISTS _solver_test_files)
+  list(APPEND _solver_test_sources "${CMAKE_CURRENT_SOURCE_DIR}/${_f}_test.cpp")
 endforeach()
+cfik_add_gtest_binary(cfik_solver_tests SOURCES ${_solver_test_sources} LIBS cfik_firmware)
+set_target_properties(cfik_solver_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 # The worst-case corpus lives with its benchmarks (header-only; it reuses bench/ik_protocol and
 # bench/track).
-target_include_directories(cfik_solver_worst_case_test PRIVATE "${PROJECT_SOURCE_DIR}/bench/worst_case"
+target_include_directories(cfik_solver_tests PRIVATE "${PROJECT_SOURCE_DIR}/bench/worst_case"
                            "${PROJECT_SOURCE_DIR}/bench/ik_protocol" "${PROJECT_SOURCE_DIR}/bench/track")
+
+# <file>: its gtest suites (typed suites as Suite/*).
+set(_suites_solve "Solve/*:Table1Wrap.*")
+set(_suites_track "Track/*:TrackHold.*:TrackStatic.*")
+set(_suites_invalid "Invalid/*")
+set(_suites_gradient "Gradient/*:GradientFloat.*")
+set(_suites_property "Property/*")
+set(_suites_section52 "Section52/*")
+set(_suites_worst_case "WorstCase/*")
+foreach(_f IN LISTS _solver_test_files)
+  cfik_add_gtest_cases(cfik_solver_${_f}_test TARGET cfik_solver_tests FILTER "${_suites_${_f}}"
+                       LABELS unit)
+endforeach()
+set(_all_suites)
+foreach(_f IN LISTS _solver_test_files)
+  list(APPEND _all_suites "${_suites_${_f}}")
+endforeach()
+cfik_add_gtest_cases_cover(cfik_solver_tests_all_selected TARGET cfik_solver_tests FILTERS ${_all_suites})

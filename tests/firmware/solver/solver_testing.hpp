@@ -18,7 +18,9 @@
 
 namespace cfik_test {
 
-#ifdef NDEBUG
+// Fewer random scenes where the tests run slowly: the sanitizer build (no NDEBUG) and qemu-user
+// (CFIK_TEST_EMULATED, the ARM-Linux cross builds; docs/cross.md).
+#if defined(NDEBUG) && !defined(CFIK_TEST_EMULATED)
 constexpr int kSolveTargets = 500;
 constexpr int kPropertyScenes = 400;
 #else

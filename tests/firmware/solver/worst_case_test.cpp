@@ -27,12 +27,15 @@ using cfik::bench::Iiwa7;
 
 /// Under the sanitizers (about 300 times slower here): fewer normal steps, and without the
 /// full-capacity bound case (1.5 min alone); every adversarial case and the empty-scene bound
-/// case are kept.
+/// case are kept. Under qemu-user (CFIK_TEST_EMULATED, the ARM-Linux cross builds, 30-90 times
+/// slower; docs/cross.md): the same fewer normal steps, every bound case kept.
 wc::CorpusSize test_size() {
   wc::CorpusSize n;
-#ifndef NDEBUG
+#if !defined(NDEBUG) || defined(CFIK_TEST_EMULATED)
   n.track_steps = 60;
   n.solves = 30;
+#endif
+#ifndef NDEBUG
   n.bound_capacity_full = false;
 #endif
   return n;
@@ -72,8 +75,8 @@ struct Run {
 
 template <class R>
 class WorstCase : public ::testing::Test {};
-using Arms = ::testing::Types<Iiwa7, BaxterRight>;
-TYPED_TEST_SUITE(WorstCase, Arms);
+using WorstCaseArms = ::testing::Types<Iiwa7, BaxterRight>;
+TYPED_TEST_SUITE(WorstCase, WorstCaseArms);
 
 TYPED_TEST(WorstCase, EveryCallStaysWithinItsIterationBudget) {
   using R = TypeParam;

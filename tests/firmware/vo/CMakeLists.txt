@@ -3,11 +3,15 @@
 #   cfik_vo_box_test             psi of sphere vs box: sign, value, gradients, degenerate, float
 #   cfik_vo_cylinder_test        psi of sphere vs cylinder: sign, value, gradients
 #   cfik_vo_neighbour_test       the speed-aware neighbour region
-# Case counts: 10^5 per shape for the sign tests in release, fewer in the sanitizer build
-# (vo_testing.hpp).
+# The box and cylinder tests are two ctest tests on one binary (static_test.cpp, compiled once).
+# Case counts: 10^5 per shape for the sign tests in release, fewer in the sanitizer build and
+# under qemu-user (vo_testing.hpp).
 cfik_add_gtest(cfik_vo_sphere_sphere_test SOURCES sphere_sphere_test.cpp LIBS cfik_firmware LABELS unit)
-cfik_add_gtest(cfik_vo_box_test SOURCES static_test.cpp LIBS cfik_firmware LABELS unit
-  ARGS --gtest_filter=SphereBox.*:SphereStatic.*)
-cfik_add_gtest(cfik_vo_cylinder_test SOURCES static_test.cpp LIBS cfik_firmware LABELS unit
-  ARGS --gtest_filter=SphereCylinder.*)
+cfik_add_gtest_binary(cfik_vo_static_tests SOURCES static_test.cpp LIBS cfik_firmware)
+cfik_add_gtest_cases(cfik_vo_box_test TARGET cfik_vo_static_tests FILTER SphereBox.*:SphereStatic.*
+                     LABELS unit)
+cfik_add_gtest_cases(cfik_vo_cylinder_test TARGET cfik_vo_static_tests FILTER SphereCylinder.*
+                     LABELS unit)
 cfik_add_gtest(cfik_vo_neighbour_test SOURCES neighbour_test.cpp LIBS cfik_firmware LABELS unit)
+cfik_add_gtest_cases_cover(cfik_vo_static_tests_all_selected TARGET cfik_vo_static_tests
+                           FILTERS SphereBox.*:SphereStatic.* SphereCylinder.*)

@@ -76,7 +76,7 @@ double outside_distance(const V3& c, double R, const V3& v, double tau) {
     const double dx = t * v.x() - c.x(), dy = t * v.y() - c.y(), dz = t * v.z() - c.z();
     return (std::sqrt(dx * dx + dy * dy + dz * dz) - R) / t;
   };
-#ifdef NDEBUG
+#if defined(NDEBUG) && !defined(CFIK_TEST_EMULATED)  // vo_testing.hpp: the case counts
   const int m = 4000;
 #else
   const int m = 1000;

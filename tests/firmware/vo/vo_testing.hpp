@@ -1,5 +1,6 @@
 // Shared helpers of the velocity-obstacle tests: a seeded RNG, random vectors and rotations, and
-// the case counts (fewer in the sanitizer build, where everything runs ~20x slower).
+// the case counts (fewer in the sanitizer build, where everything runs ~20x slower, and under
+// qemu-user, CFIK_TEST_EMULATED, where it runs 30-90x slower: docs/cross.md).
 #pragma once
 
 #include <Eigen/Core>
@@ -10,7 +11,7 @@
 
 namespace cfik_test {
 
-#ifdef NDEBUG
+#if defined(NDEBUG) && !defined(CFIK_TEST_EMULATED)
 constexpr int kSignCases = 100000;   // per shape, the minimum
 constexpr int kValueCases = 4000;
 constexpr int kGradCases = 20000;

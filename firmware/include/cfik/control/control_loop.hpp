@@ -151,8 +151,8 @@ class ControlLoop {
   ControlLoopConfig<S> config_;
   SolverType solver_;
   Scene<S, 1, 1, 1> empty_scene_{};
-  hal::JointState states_[kDof]{};
-  hal::JointCommand commands_[kDof]{};
+  hal::JointState states_[static_cast<std::size_t>(kDof)]{};
+  hal::JointCommand commands_[static_cast<std::size_t>(kDof)]{};
   JointVector last_command_ = JointVector::Zero();
   bool have_command_ = false;
   ControlLoopCounters counters_{};
