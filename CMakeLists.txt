@@ -20,6 +20,7 @@ option(CFIK_BUILD_HAL "Build the HAL backends" ON)
 option(CFIK_BUILD_PROGRAMS "Build the command-line programs (with CFIK_BUILD_TOOLS, and the host step program)" ON)
 option(CFIK_FUZZ "Build the libFuzzer target (host clang++) and its test, label fuzz" ON)
 option(CFIK_FIRMWARE_CHECK "Compile every firmware header with the strict warnings as errors (cfik_firmware_check)" ON)
+option(CFIK_ORACLE_TESTS "Build the kinematics value oracles (plain DH, KDL, finite differences, float vs double; tests/model_gen)" ON)
 option(CFIK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CFIK_WITH_KDL "Use orocos KDL as a test oracle and benchmark peer (never in firmware)" ON)
 

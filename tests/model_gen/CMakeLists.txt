@@ -39,20 +39,26 @@ cfik_generate_models(model_gen_test_models
 set(_mg_libs cfik_models model_gen_test_models Eigen3::Eigen)
 
 cfik_add_gtest(model_gen_fk_check_values SOURCES fk_check_values_test.cpp LIBS ${_mg_libs} LABELS unit)
-cfik_add_gtest(model_gen_fk_oracle SOURCES fk_oracle_test.cpp LIBS ${_mg_libs} LABELS unit)
 cfik_add_gtest(model_gen_urdf_import SOURCES urdf_import_test.cpp LIBS ${_mg_libs} LABELS unit)
-cfik_add_gtest(model_gen_jacobian_fd SOURCES jacobian_fd_test.cpp LIBS ${_mg_libs} LABELS unit)
-# The generated headers must stay clean under the firmware's warnings, for float and double
-# (-Wpedantic makes the tests' precompiled header unusable here: NO_PCH).
-cfik_add_gtest(model_gen_float_double SOURCES float_double_test.cpp LIBS ${_mg_libs} LABELS unit NO_PCH)
+# -Wpedantic (the strict warnings) makes the tests' precompiled header unusable: NO_PCH.
 cfik_add_gtest(model_gen_sincos SOURCES sincos_test.cpp LIBS ${_mg_libs} LABELS unit NO_PCH)
-cfik_strict_warnings(model_gen_float_double)
 cfik_strict_warnings(model_gen_sincos)
 
-if(CFIK_WITH_KDL)
-  find_package(orocos_kdl REQUIRED)
-  cfik_add_gtest(model_gen_fk_kdl SOURCES fk_kdl_test.cpp LIBS ${_mg_libs} ${orocos_kdl_LIBRARIES} LABELS unit)
-  target_include_directories(model_gen_fk_kdl SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+# The value oracles: thousands of configurations against independent references. They compare
+# numbers, so the sanitizer build (CFIK_ORACLE_TESTS=OFF, the debug preset) leaves them to
+# release and both ARM-Linux builds; there the generated code runs under ASan + UBSan through
+# model_gen_fk_check_values, model_gen_sincos and the solver tests.
+if(CFIK_ORACLE_TESTS)
+  cfik_add_gtest(model_gen_fk_oracle SOURCES fk_oracle_test.cpp LIBS ${_mg_libs} LABELS unit)
+  cfik_add_gtest(model_gen_jacobian_fd SOURCES jacobian_fd_test.cpp LIBS ${_mg_libs} LABELS unit)
+  # The generated headers must stay clean under the firmware's warnings, for float and double.
+  cfik_add_gtest(model_gen_float_double SOURCES float_double_test.cpp LIBS ${_mg_libs} LABELS unit NO_PCH)
+  cfik_strict_warnings(model_gen_float_double)
+  if(CFIK_WITH_KDL)
+    find_package(orocos_kdl REQUIRED)
+    cfik_add_gtest(model_gen_fk_kdl SOURCES fk_kdl_test.cpp LIBS ${_mg_libs} ${orocos_kdl_LIBRARIES} LABELS unit)
+    target_include_directories(model_gen_fk_kdl SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  endif()
 endif()
 
 # Golden drift test: the build's generated iiwa7.hpp and a fresh generation must both equal the

@@ -271,12 +271,15 @@ TYPED_TEST(Track, EvadesFromInsideTheMarginOfAStaticSphere) {
   this->RecordProperty("holds", holds);
   this->RecordProperty("evading_steps", evading);
   // Measured on this set-up: 5 to 6 of the 12 runs clean for the four arm / scalar types in the
-  // release build (4 for Baxter in float at the debug preset's -O1); with the margin counted (the
-  // old rule) 2 to 4, with about 1.5x the holds. The obstacle keeps coming and can corner the arm
-  // against the static sphere, so not every run is clean, and this count alone does not separate
-  // the two rules in every build: the sweep does (docs/sweep.md). What must hold every step is the
-  // brute-force check above: the margin may be used, the static sphere never touched.
-  EXPECT_GE(clean_runs, 4);
+  // x86-64 release build, 4 for Baxter in float at the debug preset's -O1 and 3 on aarch64 (GCC
+  // contracts a * b + c into fused multiply-adds there, so the float runs take other paths); with
+  // the margin counted (the old rule) 2 to 4, with about 1.5x the holds. The obstacle keeps coming
+  // and can corner the arm against the static sphere, so not every run is clean, and this count
+  // does not separate the two rules: the sweep does (docs/sweep.md). The count catches an arm
+  // that no longer evades (one that only holds is hit in every run: the obstacle drives straight
+  // at its hand sphere). What must hold every step is the brute-force check above: the margin
+  // may be used, the static sphere never touched.
+  EXPECT_GE(clean_runs, 3);
 }
 
 TEST(TrackHold, HoldsWhenNoJointCanLowerPsi) {
