@@ -6,9 +6,10 @@
 // otherwise compile to nothing). Positive controls prove each hook sees an allocation.
 // Single-threaded by design (the counters and Eigen's guard are process-wide).
 //
-// AddressSanitizer builds (debug preset): ASan replaces malloc, so alloc_hooks.cpp does not;
-// there this test relies on the operator new hooks and Eigen's guard, plus ASan's own
-// allocator hook where the runtime provides it (the malloc control is skipped otherwise).
+// AddressSanitizer builds (built by hand: the debug preset leaves this test out, CMakeLists.txt):
+// ASan replaces malloc, so alloc_hooks.cpp does not; there this test relies on the operator new
+// hooks and Eigen's guard, plus ASan's own allocator hook where the runtime provides it (the
+// malloc control is skipped otherwise).
 #include <cstdio>
 namespace cfik_test {
 inline unsigned long g_eigen_guard_trips = 0;
@@ -91,9 +92,9 @@ struct Lcg {
   double uniform(double lo, double hi) noexcept { return lo + (hi - lo) * u01(); }
 };
 
-// Release: thousands of calls (1,700 per human scene, 220 per full scene). Debug (ASan, -O0,
-// about 30x slower) and qemu-user (CFIK_TEST_EMULATED, the ARM-Linux cross builds): a few dozen,
-// so the binary stays under 20 s; the code paths are the same.
+// Release: thousands of calls (1,700 per human scene, 220 per full scene). Without NDEBUG (a
+// sanitizer build, about 30x slower) and under qemu-user (CFIK_TEST_EMULATED, the ARM-Linux
+// cross builds): a few dozen, so the binary stays under 20 s; the code paths are the same.
 #if defined(NDEBUG) && !defined(CFIK_TEST_EMULATED)
 constexpr int kHumanSolves = 200, kHumanTracks = 1500, kFullSolves = 20, kFullTracks = 200;
 constexpr int kFullRestarts = 1, kFullIterations = 10, kFullTrackIterations = 8;
