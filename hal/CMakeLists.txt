@@ -11,11 +11,11 @@ add_library(cfik::hal ALIAS cfik_hal)
 target_include_directories(cfik_hal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(cfik_hal INTERFACE cxx_std_17)
 
-# The sanitizer build turns UBSan's alignment check off for the Eigen-heavy code
-# (tools/cmake/CfikSanitizers.cmake); the HAL's libraries keep it: its frame and object-dictionary
-# code works on bytes, where a misaligned access would hide.
+# The sanitizer build turns UBSan's memory-access checks off for the Eigen-heavy code
+# (tools/cmake/CfikSanitizers.cmake); the HAL's libraries keep them: their frame and
+# object-dictionary code works on bytes, where a misaligned or wrapped access would hide.
 if(CFIK_SANITIZE)
-  add_compile_options(-fsanitize=alignment)
+  add_compile_options(-fsanitize=null,pointer-overflow,alignment,object-size,vptr)
 endif()
 
 add_subdirectory(loopback)
