@@ -6,8 +6,11 @@
 #   cfik_solver_property_test  random scenes: limits, velocity limits, brute-force geometry
 #   cfik_solver_section52_test the paper's Section 5.2 example (Baxter right arm)
 #   cfik_solver_worst_case_test the budget contract over bench/worst_case's corpus (both arms)
+#   cfik_solver_cholesky_test  the fixed-size Cholesky against Eigen::LLT and A = L L^T
+#   cfik_solver_dls_test       damped least squares against the normal equations (Eigen LU)
 #
-# One binary, cfik_solver_tests, compiled as one translation unit (UNITY_BUILD): every file
+# The last two are small binaries of their own (no Solver in them). The first seven are one
+# binary, cfik_solver_tests, compiled as one translation unit (UNITY_BUILD): every file
 # instantiates the same Solver<arm, spheres, float/double> and its Eigen expressions, which is
 # nearly all of a file's compile time, so one unit compiles them once instead of seven times.
 # Each file stays its own ctest test (the names above), selected by its gtest suites.
@@ -40,3 +43,6 @@ foreach(_f IN LISTS _solver_test_files)
   list(APPEND _all_suites "${_suites_${_f}}")
 endforeach()
 cfik_add_gtest_cases_cover(cfik_solver_tests_all_selected TARGET cfik_solver_tests FILTERS ${_all_suites})
+
+cfik_add_gtest(cfik_solver_cholesky_test SOURCES cholesky_test.cpp LIBS cfik_firmware LABELS unit)
+cfik_add_gtest(cfik_solver_dls_test SOURCES dls_test.cpp LIBS cfik_firmware LABELS unit)

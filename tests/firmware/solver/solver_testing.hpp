@@ -20,12 +20,17 @@ namespace cfik_test {
 
 // Fewer random scenes where the tests run slowly: the sanitizer build (no NDEBUG) and qemu-user
 // (CFIK_TEST_EMULATED, the ARM-Linux cross builds; docs/cross.md).
+// kEvadeRuns / kEvadeCleanMin: Track.EvadesFromInsideTheMarginOfAStaticSphere (see there).
 #if defined(NDEBUG) && !defined(CFIK_TEST_EMULATED)
 constexpr int kSolveTargets = 500;
 constexpr int kPropertyScenes = 400;
+constexpr int kEvadeRuns = 48;
+constexpr int kEvadeCleanMin = 8;
 #else
 constexpr int kSolveTargets = 500;
 constexpr int kPropertyScenes = 60;
+constexpr int kEvadeRuns = 24;
+constexpr int kEvadeCleanMin = 2;
 #endif
 
 /// One arm under test: the generated namespace's constants and types.

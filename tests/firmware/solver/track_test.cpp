@@ -216,7 +216,7 @@ TYPED_TEST(Track, EvadesFromInsideTheMarginOfAStaticSphere) {
   const double dt = 0.01, r_A = 0.08, speed = 0.3, r_S = 0.1, gap0 = 0.01;
   const int m = Spheres::kSpheres - 1;
   int runs = 0, clean_runs = 0, holds = 0, evading = 0;  // clean: the moving obstacle never touches
-  for (int t = 0; runs < 12 && t < 400; ++t) {
+  for (int t = 0; runs < cfik_test::kEvadeRuns && t < 40 * cfik_test::kEvadeRuns; ++t) {
     auto q = random_q<Arm>(rng, 0.2);
     const auto c0 = centres_of<Arm>(q);
     const Eigen::Vector3d dir = Eigen::Vector3d(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)).normalized();
@@ -266,20 +266,23 @@ TYPED_TEST(Track, EvadesFromInsideTheMarginOfAStaticSphere) {
     }
     if (!hit) ++clean_runs;
   }
-  ASSERT_EQ(runs, 12);
+  ASSERT_EQ(runs, cfik_test::kEvadeRuns);
   this->RecordProperty("clean_runs", clean_runs);
   this->RecordProperty("holds", holds);
   this->RecordProperty("evading_steps", evading);
-  // Measured on this set-up: 5 to 6 of the 12 runs clean for the four arm / scalar types in the
-  // x86-64 release build, 4 for Baxter in float at the debug preset's -O1 and 3 on aarch64 (GCC
-  // contracts a * b + c into fused multiply-adds there, so the float runs take other paths); with
-  // the margin counted (the old rule) 2 to 4, with about 1.5x the holds. The obstacle keeps coming
-  // and can corner the arm against the static sphere, so not every run is clean, and this count
-  // does not separate the two rules: the sweep does (docs/sweep.md). The count catches an arm
-  // that no longer evades (one that only holds is hit in every run: the obstacle drives straight
-  // at its hand sphere). What must hold every step is the brute-force check above: the margin
-  // may be used, the static sphere never touched.
-  EXPECT_GE(clean_runs, 3);
+  // The obstacle keeps coming and can corner the arm against the static sphere, so not every run
+  // is clean, and which runs are clean is chaotic: a change in the last bit of a solve (another
+  // Cholesky, FMA contraction on aarch64, -O1) changes it. Twelve runs were too few: over 16
+  // seeds of 12 runs, Baxter got 1 to 9 clean runs (before and after the change from Eigen's LLT
+  // to solver/cholesky.hpp alike), and the one seed this test used went from 5 to 1. Over 8 seeds
+  // of 48 runs (x86-64, -O2): Baxter 12 to 25 clean (mean 19 to 20 in double, 18 to 19 in float),
+  // iiwa7 24 to 34 (mean 28 to 30), so at least 8 of 48 is more than 3 standard deviations from
+  // every mean; with 24 runs (sanitizers, qemu-user), at least 2 of 24 likewise. The count
+  // catches an arm that no longer evades (one that only holds is hit in every run: the obstacle
+  // drives straight at its hand sphere); it does not separate the old and new margin rules: the
+  // sweep does (docs/sweep.md). What must hold every step is the brute-force check above: the
+  // margin may be used, the static sphere never touched.
+  EXPECT_GE(clean_runs, cfik_test::kEvadeCleanMin);
 }
 
 TEST(TrackHold, HoldsWhenNoJointCanLowerPsi) {

@@ -1,11 +1,12 @@
-// Damped least squares and null-space stacking for the CFIK solver. Every solve is an LLT of a
-// small symmetric positive definite matrix (J J^T + lambda^2 I, at most 6x6); no SVD: with
-// lambda^2 > 0 the system is always positive definite, so no rank decision is needed.
+// Damped least squares and null-space stacking for the CFIK solver. Every solve is a Cholesky
+// factorisation of a small symmetric positive definite matrix (J J^T + lambda^2 I, at most 6x6);
+// no SVD: with lambda^2 > 0 the system is always positive definite, so no rank decision is needed.
 // Real-time safe: yes (fixed-size Eigen, no allocation).
 #pragma once
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
+
+#include "cfik/solver/cholesky.hpp"
 
 namespace cfik::solver_detail {
 
@@ -16,14 +17,18 @@ inline bool dls(const Eigen::Matrix<S, R, N>& J, const Eigen::Matrix<S, R, 1>& e
                 Eigen::Matrix<S, N, 1>& dq, Eigen::Matrix<S, N, N>* null_projector) noexcept {
   Eigen::Matrix<S, R, R> A = J * J.transpose();
   A.diagonal().array() += lambda2;
-  const Eigen::LLT<Eigen::Matrix<S, R, R>> llt(A);
-  if (llt.info() != Eigen::Success) return false;
-  dq.noalias() = J.transpose() * llt.solve(e);
+  Eigen::Matrix<S, R, R> L;
+  if (!cholesky_factor(A, L)) return false;
+  Eigen::Matrix<S, R, 1> y = e;
+  cholesky_solve(L, y);
+  dq.noalias() = J.transpose() * y;
   if (null_projector != nullptr) {
-    // Column by column: a matrix right-hand side would take Eigen's blocked triangular solve,
-    // whose workspace code references malloc/free (see docs/cross.md).
     Eigen::Matrix<S, R, N> AiJ;
-    for (int c = 0; c < N; ++c) AiJ.col(c) = llt.solve(J.col(c));
+    for (int c = 0; c < N; ++c) {
+      Eigen::Matrix<S, R, 1> col = J.col(c);
+      cholesky_solve(L, col);
+      AiJ.col(c) = col;
+    }
     null_projector->setIdentity();
     null_projector->noalias() -= J.transpose() * AiJ;
   }

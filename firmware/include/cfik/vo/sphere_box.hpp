@@ -16,12 +16,12 @@ template <typename S>
 struct BoxSignedDistance {
   Vec3<S> half_extents_m;
   S operator()(const Vec3<S>& x_O, Vec3<S>& grad_O) const noexcept {
-    Vec3<S> q;
+    const Vec3<S> q = x_O.cwiseAbs() - half_extents_m;
+    // The first largest face term (ties keep the lower axis). Written out: GCC 12 mis-reads the
+    // unrolled loop form as indexing q[3] (-Warray-bounds).
     int k = 0;
-    for (int i = 0; i < 3; ++i) {
-      q[i] = Eigen::numext::abs(x_O[i]) - half_extents_m[i];
-      if (q[i] > q[k]) k = i;
-    }
+    if (q[1] > q[k]) k = 1;
+    if (q[2] > q[k]) k = 2;
     grad_O.setZero();
     if (q[k] > S(0)) {
       const Vec3<S> outside = q.cwiseMax(S(0));

@@ -1,0 +1,124 @@
+// cfik::solver_detail::cholesky_factor / cholesky_solve against Eigen::LLT (an independent
+// implementation) and against their definitions: L lower triangular with L L^T = A, A x = b.
+#include "cfik/solver/cholesky.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <Eigen/QR>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <type_traits>
+
+namespace {
+
+template <typename S, int R>
+struct Case {
+  using Scalar = S;
+  static constexpr int kR = R;
+};
+
+template <typename C>
+class Cholesky : public ::testing::Test {
+ protected:
+  using Scalar = typename C::Scalar;
+  using S = Scalar;
+  static constexpr int R = C::kR;
+  using Mat = Eigen::Matrix<S, R, R>;
+  using Vec = Eigen::Matrix<S, R, 1>;
+  using MatD = Eigen::Matrix<double, R, R>;
+
+  // Relative tolerances: a few hundred ulps of the scalar for these condition numbers (< 1e4).
+  static constexpr double kTol = std::is_same_v<S, float> ? 2e-3 : 1e-10;
+
+  Mat random_matrix() {
+    Mat B;
+    for (int i = 0; i < R; ++i)
+      for (int j = 0; j < R; ++j) B(i, j) = static_cast<S>(uniform(gen));
+    return B;
+  }
+  /// B B^T + shift I: symmetric positive definite, smallest eigenvalue >= shift.
+  Mat random_spd(S shift) {
+    const Mat B = random_matrix();
+    Mat A = B * B.transpose();
+    A.diagonal().array() += shift;
+    return A;
+  }
+
+  std::mt19937_64 gen{20261217};
+  std::uniform_real_distribution<double> uniform{-1.0, 1.0};
+};
+
+using Cases = ::testing::Types<Case<double, 3>, Case<double, 6>, Case<float, 3>, Case<float, 6>>;
+TYPED_TEST_SUITE(Cholesky, Cases);
+
+TYPED_TEST(Cholesky, MatchesEigenLltAndReproducesA) {
+  using Sc = typename TestFixture::Scalar;
+  constexpr int Rows = TestFixture::R;
+  for (int n = 0; n < 500; ++n) {
+    const auto A = this->random_spd(static_cast<Sc>(n % 2 == 0 ? 1e-2 : 1.0));
+    typename TestFixture::Mat L;
+    ASSERT_TRUE(cfik::solver_detail::cholesky_factor(A, L)) << "case " << n;
+    const Eigen::LLT<typename TestFixture::Mat> llt(A);
+    ASSERT_EQ(llt.info(), Eigen::Success);
+    const typename TestFixture::Mat L_eigen = llt.matrixL();
+    const double scale = A.template cast<double>().norm();
+    EXPECT_LE((L - L_eigen).template cast<double>().norm(), this->kTol * std::sqrt(scale)) << "case " << n;
+    for (int i = 0; i < Rows; ++i)
+      for (int j = i + 1; j < Rows; ++j) EXPECT_EQ(L(i, j), Sc(0)) << "upper triangle, case " << n;
+    const typename TestFixture::MatD LLt = L.template cast<double>() * L.template cast<double>().transpose();
+    EXPECT_LE((LLt - A.template cast<double>()).norm(), this->kTol * scale) << "case " << n;
+  }
+}
+
+TYPED_TEST(Cholesky, SolvesTheSystem) {
+  using Sc = typename TestFixture::Scalar;
+  for (int n = 0; n < 500; ++n) {
+    const auto A = this->random_spd(static_cast<Sc>(0.1));
+    typename TestFixture::Vec b;
+    for (int i = 0; i < TestFixture::R; ++i) b[i] = static_cast<Sc>(this->uniform(this->gen));
+    typename TestFixture::Mat L;
+    ASSERT_TRUE(cfik::solver_detail::cholesky_factor(A, L));
+    typename TestFixture::Vec x = b;
+    cfik::solver_detail::cholesky_solve(L, x);
+    // Residual in double of the scalar's solution; the reference solution from Eigen's LU.
+    const Eigen::Matrix<double, TestFixture::R, 1> x_ref =
+        A.template cast<double>().partialPivLu().solve(b.template cast<double>());
+    EXPECT_LE((x.template cast<double>() - x_ref).norm(), this->kTol * 10.0 * (1.0 + x_ref.norm())) << "case " << n;
+  }
+}
+
+TYPED_TEST(Cholesky, RejectsWhatIsNotPositiveDefinite) {
+  using Sc = typename TestFixture::Scalar;
+  constexpr int Rows = TestFixture::R;
+  using M = typename TestFixture::Mat;
+  M L;
+  EXPECT_FALSE(cfik::solver_detail::cholesky_factor(M::Zero().eval(), L)) << "zero";
+  EXPECT_FALSE(cfik::solver_detail::cholesky_factor((-M::Identity()).eval(), L)) << "negative definite";
+  // Indefinite: Q diag(1, ..., 1, -1) Q^T with a random orthogonal Q. Eigen's LLT agrees.
+  for (int n = 0; n < 100; ++n) {
+    const Eigen::HouseholderQR<M> qr(this->random_matrix());
+    const M Q = qr.householderQ();
+    Eigen::Matrix<Sc, Rows, 1> eig = Eigen::Matrix<Sc, Rows, 1>::Ones();
+    eig[n % Rows] = Sc(-1);
+    const M A = Q * eig.asDiagonal() * Q.transpose();
+    EXPECT_FALSE(cfik::solver_detail::cholesky_factor(A, L)) << "indefinite, case " << n;
+    EXPECT_NE(Eigen::LLT<M>(A).info(), Eigen::Success) << "Eigen disagrees, case " << n;
+  }
+  // A NaN anywhere in the lower triangle reaches a pivot and fails it (Eigen's LLT reports
+  // success for a NaN diagonal).
+  const Sc nan = std::numeric_limits<Sc>::quiet_NaN();
+  for (int i = 0; i < Rows; ++i) {
+    for (int j = 0; j <= i; ++j) {
+      M A = this->random_spd(Sc(1));
+      A(i, j) = nan;
+      A(j, i) = nan;
+      EXPECT_FALSE(cfik::solver_detail::cholesky_factor(A, L)) << "NaN at (" << i << ", " << j << ")";
+    }
+  }
+}
+
+}  // namespace

@@ -1,0 +1,100 @@
+// cfik::solver_detail::dls against the equivalent normal-equation form, solved by Eigen's LU
+// (an independent route): J^T (J J^T + l2 I)^-1 e = (J^T J + l2 I)^-1 J^T e, and the damped
+// null-space projector I - J^T (J J^T + l2 I)^-1 J = l2 (J^T J + l2 I)^-1.
+#include "cfik/solver/dls.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <type_traits>
+
+namespace {
+
+template <typename S, int R>
+struct Case {
+  using Scalar = S;
+  static constexpr int kR = R;
+};
+
+template <typename C>
+class Dls : public ::testing::Test {
+ protected:
+  using Scalar = typename C::Scalar;
+  using S = Scalar;
+  static constexpr int R = C::kR;
+  static constexpr int N = 7;
+  using Jac = Eigen::Matrix<S, R, N>;
+  using Err = Eigen::Matrix<S, R, 1>;
+  using Step = Eigen::Matrix<S, N, 1>;
+  using Proj = Eigen::Matrix<S, N, N>;
+  static constexpr double kTol = std::is_same_v<S, float> ? 1e-3 : 1e-10;
+
+  Jac random_jacobian() {
+    Jac J;
+    for (int i = 0; i < R; ++i)
+      for (int j = 0; j < N; ++j) J(i, j) = static_cast<S>(uniform(gen));
+    return J;
+  }
+  Err random_error() {
+    Err e;
+    for (int i = 0; i < R; ++i) e[i] = static_cast<S>(uniform(gen));
+    return e;
+  }
+  /// The reference, in double from the scalar's inputs.
+  static void reference(const Jac& J_s, const Err& e_s, double l2, Eigen::Matrix<double, N, 1>& dq,
+                        Eigen::Matrix<double, N, N>& P) {
+    const Eigen::Matrix<double, R, N> J = J_s.template cast<double>();
+    Eigen::Matrix<double, N, N> M = J.transpose() * J;
+    M.diagonal().array() += l2;
+    const Eigen::PartialPivLU<Eigen::Matrix<double, N, N>> lu(M);
+    dq = lu.solve(J.transpose() * e_s.template cast<double>());
+    P = l2 * lu.inverse();
+  }
+
+  std::mt19937_64 gen{20261218};
+  std::uniform_real_distribution<double> uniform{-1.0, 1.0};
+};
+
+using Cases = ::testing::Types<Case<double, 6>, Case<double, 3>, Case<float, 6>, Case<float, 3>>;
+TYPED_TEST_SUITE(Dls, Cases);
+
+TYPED_TEST(Dls, MatchesTheNormalEquations) {
+  using Sc = typename TestFixture::Scalar;
+  for (int n = 0; n < 300; ++n) {
+    auto J = this->random_jacobian();
+    if (n % 3 == 0) J.row(1) = J.row(0);  // rank deficient: the damping alone keeps it solvable
+    const auto e = this->random_error();
+    const double l2 = n % 2 == 0 ? 1e-2 : 0.25;
+    typename TestFixture::Step dq;
+    typename TestFixture::Proj P;
+    ASSERT_TRUE(cfik::solver_detail::dls(J, e, static_cast<Sc>(l2), dq, &P)) << "case " << n;
+    Eigen::Matrix<double, TestFixture::N, 1> dq_ref;
+    Eigen::Matrix<double, TestFixture::N, TestFixture::N> P_ref;
+    TestFixture::reference(J, e, l2, dq_ref, P_ref);
+    EXPECT_LE((dq.template cast<double>() - dq_ref).norm(), this->kTol * (1.0 + dq_ref.norm())) << "case " << n;
+    EXPECT_LE((P.template cast<double>() - P_ref).norm(), this->kTol * (1.0 + P_ref.norm())) << "case " << n;
+    // Without a projector the step is the same, bit for bit.
+    typename TestFixture::Step dq_only;
+    ASSERT_TRUE(cfik::solver_detail::dls(J, e, static_cast<Sc>(l2), dq_only, static_cast<typename TestFixture::Proj*>(nullptr)));
+    EXPECT_EQ(dq_only, dq) << "case " << n;
+  }
+}
+
+TYPED_TEST(Dls, FailsWithoutDampingOnASingularJacobianAndOnNaN) {
+  using Sc = typename TestFixture::Scalar;
+  typename TestFixture::Step dq;
+  typename TestFixture::Proj P;
+  auto J = this->random_jacobian();
+  J.row(TestFixture::R - 1).setZero();  // J J^T has an exactly zero pivot
+  EXPECT_FALSE(cfik::solver_detail::dls(J, this->random_error(), Sc(0), dq, &P));
+  // The same Jacobian with damping is fine.
+  EXPECT_TRUE(cfik::solver_detail::dls(J, this->random_error(), Sc(1e-2), dq, &P));
+  auto J_nan = this->random_jacobian();
+  J_nan(0, 3) = std::numeric_limits<Sc>::quiet_NaN();
+  EXPECT_FALSE(cfik::solver_detail::dls(J_nan, this->random_error(), Sc(1e-2), dq, &P));
+}
+
+}  // namespace
