@@ -7,7 +7,7 @@
 #   cfik_solver_section52_test the paper's Section 5.2 example (Baxter right arm)
 #   cfik_solver_worst_case_test the budget contract over bench/worst_case's corpus (both arms)
 #   cfik_solver_cholesky_test  the fixed-size Cholesky against Eigen::LLT and A = L L^T
-#   cfik_solver_dls_test       damped least squares against the normal equations (Eigen LU)
+#   cfik_solver_dls_test       damped least squares: residuals of the normal equations
 #
 # The last two are small binaries of their own (no Solver in them). The first seven are one
 # binary, cfik_solver_tests, compiled as one translation unit (UNITY_BUILD): every file

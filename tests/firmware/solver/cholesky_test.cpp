@@ -1,12 +1,13 @@
-// cfik::solver_detail::cholesky_factor / cholesky_solve against Eigen::LLT (an independent
-// implementation) and against their definitions: L lower triangular with L L^T = A, A x = b.
+// cfik::solver_detail::cholesky_factor / cholesky_solve against their definitions (L lower
+// triangular with L L^T = A; A x = b) and against Eigen::LLT in double (an independent
+// implementation; float cases compare with the double factor of the same matrix). Only
+// double-precision Eigen::LLT is instantiated here: every Eigen decomposition costs seconds of
+// compile time, on every build stage (docs/cross.md, "Time").
 #include "cfik/solver/cholesky.hpp"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
-#include <Eigen/LU>
-#include <Eigen/QR>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -30,6 +31,7 @@ class Cholesky : public ::testing::Test {
   using Mat = Eigen::Matrix<S, R, R>;
   using Vec = Eigen::Matrix<S, R, 1>;
   using MatD = Eigen::Matrix<double, R, R>;
+  using VecD = Eigen::Matrix<double, R, 1>;
 
   // Relative tolerances: a few hundred ulps of the scalar for these condition numbers (< 1e4).
   static constexpr double kTol = std::is_same_v<S, float> ? 2e-3 : 1e-10;
@@ -55,22 +57,25 @@ class Cholesky : public ::testing::Test {
 using Cases = ::testing::Types<Case<double, 3>, Case<double, 6>, Case<float, 3>, Case<float, 6>>;
 TYPED_TEST_SUITE(Cholesky, Cases);
 
-TYPED_TEST(Cholesky, MatchesEigenLltAndReproducesA) {
+TYPED_TEST(Cholesky, ReproducesAAndMatchesEigenLlt) {
   using Sc = typename TestFixture::Scalar;
+  using M = typename TestFixture::Mat;
+  using MD = typename TestFixture::MatD;
   constexpr int Rows = TestFixture::R;
   for (int n = 0; n < 500; ++n) {
-    const auto A = this->random_spd(static_cast<Sc>(n % 2 == 0 ? 1e-2 : 1.0));
-    typename TestFixture::Mat L;
+    const M A = this->random_spd(static_cast<Sc>(n % 2 == 0 ? 1e-2 : 1.0));
+    M L;
     ASSERT_TRUE(cfik::solver_detail::cholesky_factor(A, L)) << "case " << n;
-    const Eigen::LLT<typename TestFixture::Mat> llt(A);
-    ASSERT_EQ(llt.info(), Eigen::Success);
-    const typename TestFixture::Mat L_eigen = llt.matrixL();
-    const double scale = A.template cast<double>().norm();
-    EXPECT_LE((L - L_eigen).template cast<double>().norm(), this->kTol * std::sqrt(scale)) << "case " << n;
     for (int i = 0; i < Rows; ++i)
       for (int j = i + 1; j < Rows; ++j) EXPECT_EQ(L(i, j), Sc(0)) << "upper triangle, case " << n;
-    const typename TestFixture::MatD LLt = L.template cast<double>() * L.template cast<double>().transpose();
-    EXPECT_LE((LLt - A.template cast<double>()).norm(), this->kTol * scale) << "case " << n;
+    const MD A_d = A.template cast<double>();
+    const MD L_d = L.template cast<double>();
+    const double scale = A_d.norm();
+    EXPECT_LE((L_d * L_d.transpose() - A_d).norm(), this->kTol * scale) << "L L^T = A, case " << n;
+    const Eigen::LLT<MD> llt(A_d);
+    ASSERT_EQ(llt.info(), Eigen::Success);
+    const MD L_eigen = llt.matrixL();
+    EXPECT_LE((L_d - L_eigen).norm(), this->kTol * std::sqrt(scale)) << "vs Eigen::LLT, case " << n;
   }
 }
 
@@ -84,29 +89,31 @@ TYPED_TEST(Cholesky, SolvesTheSystem) {
     ASSERT_TRUE(cfik::solver_detail::cholesky_factor(A, L));
     typename TestFixture::Vec x = b;
     cfik::solver_detail::cholesky_solve(L, x);
-    // Residual in double of the scalar's solution; the reference solution from Eigen's LU.
-    const Eigen::Matrix<double, TestFixture::R, 1> x_ref =
-        A.template cast<double>().partialPivLu().solve(b.template cast<double>());
-    EXPECT_LE((x.template cast<double>() - x_ref).norm(), this->kTol * 10.0 * (1.0 + x_ref.norm())) << "case " << n;
+    // The residual, in double, of the scalar's solution (smallest eigenvalue >= 0.1, so a small
+    // residual bounds the error).
+    const typename TestFixture::VecD r = A.template cast<double>() * x.template cast<double>() - b.template cast<double>();
+    EXPECT_LE(r.norm(), this->kTol * (1.0 + A.template cast<double>().norm() * x.template cast<double>().norm()))
+        << "case " << n;
   }
 }
 
 TYPED_TEST(Cholesky, RejectsWhatIsNotPositiveDefinite) {
   using Sc = typename TestFixture::Scalar;
-  constexpr int Rows = TestFixture::R;
   using M = typename TestFixture::Mat;
+  using MD = typename TestFixture::MatD;
+  constexpr int Rows = TestFixture::R;
   M L;
   EXPECT_FALSE(cfik::solver_detail::cholesky_factor(M::Zero().eval(), L)) << "zero";
   EXPECT_FALSE(cfik::solver_detail::cholesky_factor((-M::Identity()).eval(), L)) << "negative definite";
-  // Indefinite: Q diag(1, ..., 1, -1) Q^T with a random orthogonal Q. Eigen's LLT agrees.
+  // Indefinite: B diag(1, ..., 1, -1, 1, ...) B^T with a random invertible B has one negative
+  // eigenvalue (Sylvester's law of inertia). Eigen's LLT agrees.
   for (int n = 0; n < 100; ++n) {
-    const Eigen::HouseholderQR<M> qr(this->random_matrix());
-    const M Q = qr.householderQ();
-    Eigen::Matrix<Sc, Rows, 1> eig = Eigen::Matrix<Sc, Rows, 1>::Ones();
-    eig[n % Rows] = Sc(-1);
-    const M A = Q * eig.asDiagonal() * Q.transpose();
+    const M B = this->random_matrix() + M::Identity() * Sc(2);  // diagonally dominant: invertible
+    Eigen::Matrix<Sc, Rows, 1> d = Eigen::Matrix<Sc, Rows, 1>::Ones();
+    d[n % Rows] = Sc(-1);
+    const M A = B * d.asDiagonal() * B.transpose();
     EXPECT_FALSE(cfik::solver_detail::cholesky_factor(A, L)) << "indefinite, case " << n;
-    EXPECT_NE(Eigen::LLT<M>(A).info(), Eigen::Success) << "Eigen disagrees, case " << n;
+    EXPECT_NE(Eigen::LLT<MD>(A.template cast<double>()).info(), Eigen::Success) << "Eigen disagrees, case " << n;
   }
   // A NaN anywhere in the lower triangle reaches a pivot and fails it (Eigen's LLT reports
   // success for a NaN diagonal).

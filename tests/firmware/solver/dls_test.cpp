@@ -1,11 +1,11 @@
-// cfik::solver_detail::dls against the equivalent normal-equation form, solved by Eigen's LU
-// (an independent route): J^T (J J^T + l2 I)^-1 e = (J^T J + l2 I)^-1 J^T e, and the damped
-// null-space projector I - J^T (J J^T + l2 I)^-1 J = l2 (J^T J + l2 I)^-1.
+// cfik::solver_detail::dls against the equations that define it, checked by their residuals (no
+// second solver, so nothing here shares dls's arithmetic; and no Eigen decomposition to compile):
+// J^T (J J^T + l2 I)^-1 e = dq  <=>  (J^T J + l2 I) dq = J^T e, and the damped null-space
+// projector P = I - J^T (J J^T + l2 I)^-1 J  <=>  (J^T J + l2 I) P = l2 I.
 #include "cfik/solver/dls.hpp"
 
 #include <gtest/gtest.h>
 
-#include <Eigen/LU>
 #include <cstdint>
 #include <limits>
 #include <random>
@@ -43,15 +43,17 @@ class Dls : public ::testing::Test {
     for (int i = 0; i < R; ++i) e[i] = static_cast<S>(uniform(gen));
     return e;
   }
-  /// The reference, in double from the scalar's inputs.
-  static void reference(const Jac& J_s, const Err& e_s, double l2, Eigen::Matrix<double, N, 1>& dq,
-                        Eigen::Matrix<double, N, N>& P) {
+  /// Residuals, in double, of the defining equations, relative to the size of their terms.
+  static void residuals(const Jac& J_s, const Err& e_s, double l2, const Step& dq_s, const Proj& P_s,
+                        double& step_residual, double& projector_residual) {
     const Eigen::Matrix<double, R, N> J = J_s.template cast<double>();
     Eigen::Matrix<double, N, N> M = J.transpose() * J;
     M.diagonal().array() += l2;
-    const Eigen::PartialPivLU<Eigen::Matrix<double, N, N>> lu(M);
-    dq = lu.solve(J.transpose() * e_s.template cast<double>());
-    P = l2 * lu.inverse();
+    const Eigen::Matrix<double, N, 1> rhs = J.transpose() * e_s.template cast<double>();
+    const Eigen::Matrix<double, N, 1> dq = dq_s.template cast<double>();
+    step_residual = (M * dq - rhs).norm() / (rhs.norm() + M.norm() * dq.norm());
+    const Eigen::Matrix<double, N, N> P = P_s.template cast<double>();
+    projector_residual = (M * P - l2 * Eigen::Matrix<double, N, N>::Identity()).norm() / (l2 + M.norm() * P.norm());
   }
 
   std::mt19937_64 gen{20261218};
@@ -61,7 +63,7 @@ class Dls : public ::testing::Test {
 using Cases = ::testing::Types<Case<double, 6>, Case<double, 3>, Case<float, 6>, Case<float, 3>>;
 TYPED_TEST_SUITE(Dls, Cases);
 
-TYPED_TEST(Dls, MatchesTheNormalEquations) {
+TYPED_TEST(Dls, SatisfiesTheNormalEquations) {
   using Sc = typename TestFixture::Scalar;
   for (int n = 0; n < 300; ++n) {
     auto J = this->random_jacobian();
@@ -71,11 +73,10 @@ TYPED_TEST(Dls, MatchesTheNormalEquations) {
     typename TestFixture::Step dq;
     typename TestFixture::Proj P;
     ASSERT_TRUE(cfik::solver_detail::dls(J, e, static_cast<Sc>(l2), dq, &P)) << "case " << n;
-    Eigen::Matrix<double, TestFixture::N, 1> dq_ref;
-    Eigen::Matrix<double, TestFixture::N, TestFixture::N> P_ref;
-    TestFixture::reference(J, e, l2, dq_ref, P_ref);
-    EXPECT_LE((dq.template cast<double>() - dq_ref).norm(), this->kTol * (1.0 + dq_ref.norm())) << "case " << n;
-    EXPECT_LE((P.template cast<double>() - P_ref).norm(), this->kTol * (1.0 + P_ref.norm())) << "case " << n;
+    double step_residual = 0.0, projector_residual = 0.0;
+    TestFixture::residuals(J, e, l2, dq, P, step_residual, projector_residual);
+    EXPECT_LE(step_residual, this->kTol) << "case " << n;
+    EXPECT_LE(projector_residual, this->kTol) << "case " << n;
     // Without a projector the step is the same, bit for bit.
     typename TestFixture::Step dq_only;
     ASSERT_TRUE(cfik::solver_detail::dls(J, e, static_cast<Sc>(l2), dq_only, static_cast<typename TestFixture::Proj*>(nullptr)));

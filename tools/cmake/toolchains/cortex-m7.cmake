@@ -16,11 +16,12 @@ set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
 
 set(CFIK_M7_CPU_FLAGS "-mcpu=cortex-m7 -mfpu=fpv5-d16 -mfloat-abi=hard -mthumb")
 set(CMAKE_C_FLAGS_INIT "${CFIK_M7_CPU_FLAGS} -ffunction-sections -fdata-sections")
-# EIGEN_ALLOCA: Eigen's matrix-right-hand-side triangular solves (e.g. LLT<6x6>::solve of a 6x7
-# matrix) take a small workspace from alloca when EIGEN_ALLOCA is defined and from malloc
-# otherwise. Eigen defines it itself only on Linux/macOS or when <alloca.h> was included, which
-# newlib's <stdlib.h> skips in strict ISO mode (-std=c++17), so without this the bare-metal image
-# would call malloc where the host build uses the stack.
+# EIGEN_ALLOCA: Eigen code that needs a small workspace (e.g. a triangular solve with a matrix
+# right-hand side) takes it from alloca when EIGEN_ALLOCA is defined and from malloc otherwise.
+# Eigen defines it itself only on Linux/macOS or when <alloca.h> was included, which newlib's
+# <stdlib.h> skips in strict ISO mode (-std=c++17). The firmware no longer uses such code (its
+# Cholesky is its own, docs/cross.md); this keeps the bare-metal image on the host's path if any
+# comes back, and the symbol check still fails the build on a heap reference.
 set(CMAKE_CXX_FLAGS_INIT
     "${CFIK_M7_CPU_FLAGS} -ffunction-sections -fdata-sections -fno-exceptions -fno-rtti -fno-threadsafe-statics -fno-asynchronous-unwind-tables -DEIGEN_ALLOCA=__builtin_alloca")
 set(CMAKE_EXE_LINKER_FLAGS_INIT "${CFIK_M7_CPU_FLAGS} --specs=nano.specs -nostartfiles -Wl,--gc-sections")
