@@ -1,11 +1,11 @@
 // Cholesky factorisation and solve for the small fixed-size systems of the damped least squares
-// step (at most 6x6). Written out rather than Eigen::LLT for three reasons, all measured:
+// step (at most 6x6). Written out rather than Eigen::LLT for three reasons:
 //   - compile time: Eigen's LLT and its triangular solves were about 45% of the compile time of
-//     every translation unit that instantiates a Solver (docs/cross.md, "Time");
-//   - one code path: the loops run over compile-time bounds only, so the work is the same for
-//     every input (no blocked path, no workspace, nothing for the bare-metal image to link);
+//     every translation unit that instantiates a Solver (docs/solver.md, "The linear solve");
+//   - one code path: the loops run over compile-time bounds only, so the work is bounded by R
+//     alone (no blocked path, no workspace, nothing for the bare-metal image to link);
 //   - a pivot that is NaN fails the factorisation (Eigen's test `x <= 0` lets NaN through).
-// Checked against Eigen::LLT and against A = L L^T in tests/firmware/solver/cholesky_test.cpp.
+// Checked against A = L L^T, A x = b and Eigen::LLT in tests/firmware/solver/cholesky_test.cpp.
 #pragma once
 
 #include <cmath>
@@ -16,7 +16,7 @@ namespace cfik::solver_detail {
 
 /// L (lower triangle, the rest zero) with A = L L^T, from the lower triangle of the symmetric A.
 /// Returns false when a pivot is not > 0 (A not positive definite, or a NaN in its lower triangle);
-/// L is then unspecified. Real-time safe: yes (fixed size, no allocation, R (R + 1) / 2 square roots at most).
+/// L is then unspecified. Real-time safe: yes (fixed size, no allocation, at most R square roots).
 template <typename S, int R>
 inline bool cholesky_factor(const Eigen::Matrix<S, R, R>& A, Eigen::Matrix<S, R, R>& L) noexcept {
   L.setZero();
