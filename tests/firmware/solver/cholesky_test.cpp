@@ -108,7 +108,8 @@ TYPED_TEST(Cholesky, RejectsWhatIsNotPositiveDefinite) {
   // Indefinite: B diag(1, ..., 1, -1, 1, ...) B^T with a random invertible B has one negative
   // eigenvalue (Sylvester's law of inertia). Eigen's LLT agrees.
   for (int n = 0; n < 100; ++n) {
-    const M B = this->random_matrix() + M::Identity() * Sc(2);  // diagonally dominant: invertible
+    // Invertible in practice; were B singular, A would still not be positive definite.
+    const M B = this->random_matrix() + M::Identity() * Sc(2);
     Eigen::Matrix<Sc, Rows, 1> d = Eigen::Matrix<Sc, Rows, 1>::Ones();
     d[n % Rows] = Sc(-1);
     const M A = B * d.asDiagonal() * B.transpose();
