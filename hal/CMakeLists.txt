@@ -15,7 +15,7 @@ target_compile_features(cfik_hal INTERFACE cxx_std_17)
 # (tools/cmake/CfikSanitizers.cmake); the HAL's libraries keep them: their frame and
 # object-dictionary code works on bytes, where a misaligned or wrapped access would hide.
 if(CFIK_SANITIZE)
-  add_compile_options(-fsanitize=null,pointer-overflow,alignment,object-size,vptr)
+  add_compile_options(-fsanitize=${CFIK_UBSAN_ACCESS_CHECKS})
 endif()
 
 add_subdirectory(loopback)

@@ -12,8 +12,9 @@ if(CFIK_SANITIZE)
   # shifts, integer division, array bounds, bool and enum values, unreachable, missing return,
   # VLA bounds, nonnull attributes, builtins). The HAL's libraries keep all of UBSan
   # (hal/CMakeLists.txt).
-  add_compile_options(-fsanitize=address,undefined
-                      -fno-sanitize=null,pointer-overflow,alignment,object-size,vptr
+  # One list for both places: off here, back on for the HAL.
+  set(CFIK_UBSAN_ACCESS_CHECKS "null,pointer-overflow,alignment,object-size,vptr")
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=${CFIK_UBSAN_ACCESS_CHECKS}
                       -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
   # GCC 12 at -O1 with the sanitizers reports -Wmaybe-uninitialized inside Eigen's fixed-size

@@ -5,6 +5,8 @@
 // compile time, on every build stage (docs/cross.md, "Time").
 #include "cfik/solver/cholesky.hpp"
 
+#include "linalg_testing.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
@@ -15,12 +17,6 @@
 #include <type_traits>
 
 namespace {
-
-template <typename S, int R>
-struct Case {
-  using Scalar = S;
-  static constexpr int kR = R;
-};
 
 template <typename C>
 class Cholesky : public ::testing::Test {
@@ -36,12 +32,7 @@ class Cholesky : public ::testing::Test {
   // Relative tolerances: a few hundred ulps of the scalar for these condition numbers (< 1e4).
   static constexpr double kTol = std::is_same_v<S, float> ? 2e-3 : 1e-10;
 
-  Mat random_matrix() {
-    Mat B;
-    for (int i = 0; i < R; ++i)
-      for (int j = 0; j < R; ++j) B(i, j) = static_cast<S>(uniform(gen));
-    return B;
-  }
+  Mat random_matrix() { return cfik_test::random_uniform<S, R, R>(gen); }
   /// B B^T + shift I: symmetric positive definite, smallest eigenvalue >= shift.
   Mat random_spd(S shift) {
     const Mat B = random_matrix();
@@ -51,10 +42,10 @@ class Cholesky : public ::testing::Test {
   }
 
   std::mt19937_64 gen{20261217};
-  std::uniform_real_distribution<double> uniform{-1.0, 1.0};
 };
 
-using Cases = ::testing::Types<Case<double, 3>, Case<double, 6>, Case<float, 3>, Case<float, 6>>;
+using cfik_test::LinalgCase;
+using Cases = ::testing::Types<LinalgCase<double, 3>, LinalgCase<double, 6>, LinalgCase<float, 3>, LinalgCase<float, 6>>;
 TYPED_TEST_SUITE(Cholesky, Cases);
 
 TYPED_TEST(Cholesky, ReproducesAAndMatchesEigenLlt) {
@@ -83,8 +74,7 @@ TYPED_TEST(Cholesky, SolvesTheSystem) {
   using Sc = typename TestFixture::Scalar;
   for (int n = 0; n < 500; ++n) {
     const auto A = this->random_spd(static_cast<Sc>(0.1));
-    typename TestFixture::Vec b;
-    for (int i = 0; i < TestFixture::R; ++i) b[i] = static_cast<Sc>(this->uniform(this->gen));
+    const typename TestFixture::Vec b = cfik_test::random_uniform<Sc, TestFixture::R, 1>(this->gen);
     typename TestFixture::Mat L;
     ASSERT_TRUE(cfik::solver_detail::cholesky_factor(A, L));
     typename TestFixture::Vec x = b;

@@ -4,6 +4,8 @@
 // projector P = I - J^T (J J^T + l2 I)^-1 J  <=>  (J^T J + l2 I) P = l2 I.
 #include "cfik/solver/dls.hpp"
 
+#include "linalg_testing.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -12,12 +14,6 @@
 #include <type_traits>
 
 namespace {
-
-template <typename S, int R>
-struct Case {
-  using Scalar = S;
-  static constexpr int kR = R;
-};
 
 template <typename C>
 class Dls : public ::testing::Test {
@@ -32,17 +28,9 @@ class Dls : public ::testing::Test {
   using Proj = Eigen::Matrix<S, N, N>;
   static constexpr double kTol = std::is_same_v<S, float> ? 1e-3 : 1e-10;
 
-  Jac random_jacobian() {
-    Jac J;
-    for (int i = 0; i < R; ++i)
-      for (int j = 0; j < N; ++j) J(i, j) = static_cast<S>(uniform(gen));
-    return J;
-  }
-  Err random_error() {
-    Err e;
-    for (int i = 0; i < R; ++i) e[i] = static_cast<S>(uniform(gen));
-    return e;
-  }
+  Jac random_jacobian() { return cfik_test::random_uniform<S, R, N>(gen); }
+  Err random_error() { return cfik_test::random_uniform<S, R, 1>(gen); }
+
   /// Residuals, in double, of the defining equations, relative to the size of their terms.
   static void residuals(const Jac& J_s, const Err& e_s, double l2, const Step& dq_s, const Proj& P_s,
                         double& step_residual, double& projector_residual) {
@@ -57,10 +45,10 @@ class Dls : public ::testing::Test {
   }
 
   std::mt19937_64 gen{20261218};
-  std::uniform_real_distribution<double> uniform{-1.0, 1.0};
 };
 
-using Cases = ::testing::Types<Case<double, 6>, Case<double, 3>, Case<float, 6>, Case<float, 3>>;
+using cfik_test::LinalgCase;
+using Cases = ::testing::Types<LinalgCase<double, 6>, LinalgCase<double, 3>, LinalgCase<float, 6>, LinalgCase<float, 3>>;
 TYPED_TEST_SUITE(Dls, Cases);
 
 TYPED_TEST(Dls, SatisfiesTheNormalEquations) {
