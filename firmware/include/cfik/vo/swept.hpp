@@ -49,7 +49,13 @@ template <typename S, typename SignedDistance>
 PsiStatic<S> swept_sphere_psi(const SignedDistance& sd, const Vec3<S>& p_BS, S r,
                               const Vec3<S>& v_BS, const Pose<S>& X_BO, S tau_s) noexcept {
   PsiStatic<S> out;
-  const Mat3<S> R_OB = X_BO.R.transpose();
+  // R_OB = R_BO^T copied element by element: Eigen's `= R.transpose()` tripped GCC 12's
+  // -Wmaybe-uninitialized inside its aliasing check (a false positive, assert builds only), and
+  // using the transpose as an expression changes the rounding of the products below.
+  Mat3<S> R_OB;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) R_OB(i, j) = X_BO.R(j, i);
+  }
   const Vec3<S> p_O = R_OB * (p_BS - X_BO.p);
   const Vec3<S> v_O = R_OB * v_BS;
 
