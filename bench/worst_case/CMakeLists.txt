@@ -21,3 +21,12 @@ target_link_libraries(cfik_bench_worst_case PRIVATE cfik_firmware benchmark::ben
 target_include_directories(cfik_bench_worst_case PRIVATE ${_cfik_wc_includes})
 cfik_default_warnings(cfik_bench_worst_case)
 set_target_properties(cfik_bench_worst_case PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bench")
+
+# The corpus's contract at the smallest track budget (track_iterations = 1, so at most 2
+# iterations per call), on a shortened corpus; the default budget is tests/firmware/solver's
+# worst_case_test. Exit status 1 on any broken contract; no timing assertions.
+if(CFIK_BUILD_TESTS)
+  add_test(NAME cfik_worst_case_track_budget_1
+           COMMAND cfik_worst_case --track-steps 20 --solves 5 --track-iterations 1)
+  set_tests_properties(cfik_worst_case_track_budget_1 PROPERTIES LABELS "bench-smoke" TIMEOUT 120)
+endif()

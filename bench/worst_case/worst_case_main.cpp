@@ -2,8 +2,11 @@
 // baxter_right, and prints one CSV row per call (iterations, restarts, status, the contract).
 //
 //   cfik_worst_case [--callgrind] [--csv FILE] [--arm iiwa7|baxter_right] [--track-steps N]
-//                   [--solves N] [--filter SUBSTRING]
+//                   [--solves N] [--filter SUBSTRING] [--track-iterations N]
 //
+// --track-iterations N: every track call runs with SolverParams::track_iterations = N instead of
+// the corpus's own (8, the default): how the cost of track scales with its iteration budget
+// (docs/timing.md, "The iteration budget of track"). The contract is checked against N.
 // --callgrind: each solver call, and nothing else, is a callgrind dump labelled
 // "<arm>/<entry point>/<case>" (bench/worst_case/callgrind_report.py runs and reads them):
 //   CALLGRIND_ZERO_STATS; CALLGRIND_TOGGLE_COLLECT; call; CALLGRIND_TOGGLE_COLLECT;
@@ -45,13 +48,14 @@ struct Options {
   const char* csv = nullptr;
   const char* arm = nullptr;  // null: both
   const char* filter = nullptr;
+  int track_iterations = 0;  // > 0: overrides every track entry's SolverParams::track_iterations
   CorpusSize size{};
 };
 
 int usage() {
   std::fprintf(stderr,
                "usage: cfik_worst_case [--callgrind] [--csv FILE] [--arm iiwa7|baxter_right] "
-               "[--track-steps N] [--solves N] [--filter SUBSTRING]\n");
+               "[--track-steps N] [--solves N] [--filter SUBSTRING] [--track-iterations N]\n");
   return 2;
 }
 
@@ -62,7 +66,8 @@ int run_arm(const Options& opt, std::FILE* csv, int& calls) {
   SceneT scene;
   typename R::Q q_out;
   int violations = 0;
-  for (const Entry<R>& e : corpus.entries) {
+  for (Entry<R> e : corpus.entries) {
+    if (opt.track_iterations > 0 && e.entry == EntryPoint::track) e.params.track_iterations = opt.track_iterations;
     const std::string label = corpus.arm + "/" + to_string(e.entry) + "/" + e.name;
     if (opt.filter && label.find(opt.filter) == std::string::npos) continue;
     prepare<R>(solver, e, scene);
@@ -112,6 +117,9 @@ int main(int argc, char** argv) {
       opt.filter = argv[++i];
     } else if (!std::strcmp(a, "--track-steps") && has_value) {
       opt.size.track_steps = std::atoi(argv[++i]);
+    } else if (!std::strcmp(a, "--track-iterations") && has_value) {
+      opt.track_iterations = std::atoi(argv[++i]);
+      if (opt.track_iterations < 1) return usage();
     } else if (!std::strcmp(a, "--solves") && has_value) {
       opt.size.solves = std::atoi(argv[++i]);
     } else {
