@@ -1,0 +1,141 @@
+#!/usr/bin/env python3
+"""What track's iteration budget buys and costs (docs/timing.md, "The iteration budget of track").
+
+For each budget N (SolverParams::track_iterations, default 8; a call runs at most 2 N):
+
+1. cost: runs the worst-case corpus's track calls under callgrind with `cfik_worst_case
+   --track-iterations N --filter /track/` (callgrind_report.py does the running and reading) and
+   prints, per arm, the median of the normal steps, max / median over corpus + normal steps (the
+   issue's figure), and the most expensive call with and without the full-capacity scene;
+2. outcome (unless --runs 0): runs cfik_sweep on the three paper scenarios with
+   `track_iterations: N` added to their `solver:` overrides (copies in --out; the originals are
+   not touched) and prints runs with a collision, minimum clearance, hold cycles and the
+   end-effector error of each sweep.
+
+Instruction counts are deterministic for a given binary; the sweeps are deterministic for a
+given seed. Standard library only; works with any python3 >= 3.6.
+
+    bench/worst_case/track_budget.py                      # budgets 1 2 4 8, 40 runs per sweep
+    bench/worst_case/track_budget.py --budgets 2 8 --runs 0
+"""
+
+import argparse
+import glob
+import json
+import os
+import re
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import callgrind_report as cg  # noqa: E402  (beside this file)
+
+SCENARIOS = ["paper_a_human", "paper_b_dual_arm", "paper_c_three_arms"]
+SOLVER_LINE = re.compile(r"^solver:\s*\{(.*)\}\s*$", re.M)
+
+
+def with_budget(text, n):
+    """The scenario text with track_iterations: n in its one-line `solver:` mapping."""
+    m = SOLVER_LINE.search(text)
+    if m is None:
+        if re.search(r"^solver:", text, re.M):
+            sys.exit("track_budget: a `solver:` block that is not one line of {...}; edit by hand")
+        return text.rstrip("\n") + "\nsolver: {track_iterations: %d}\n" % n
+    items = [s.strip() for s in m.group(1).split(",") if s.strip()]
+    items = [s for s in items if not s.startswith("track_iterations")] + ["track_iterations: %d" % n]
+    return text[: m.start()] + "solver: {" + ", ".join(items) + "}" + text[m.end():]
+
+
+def cost(exe, out_dir, n):
+    """Per arm: (normal median, all median, all max, max case, max without capacity_full, its case)."""
+    rc = cg.run_valgrind(exe, out_dir, ["--track-iterations", str(n), "--filter", "/track/"])
+    if rc != 0:
+        sys.exit("track_budget: cfik_worst_case exit status %d (see %s)" % (rc, out_dir))
+    calls = cg.load_calls(out_dir)
+    per_arm = {}
+    for path in sorted(glob.glob(os.path.join(out_dir, "cg.out.*")), key=cg.dump_number):
+        d = cg.read_dump(path)
+        if d is None:
+            continue
+        label, ir = d
+        row = calls.get(label)
+        if row is None or row["entry"] != "track" or row["group"] == "bound":
+            continue
+        per_arm.setdefault(row["arm"], []).append((ir, row))
+    out = {}
+    for arm, v in sorted(per_arm.items()):
+        normal = [ir for ir, r in v if r["group"] == "normal"]
+        top = max(v, key=lambda t: t[0])
+        small = max((t for t in v if t[1]["family"] != "capacity_full"), key=lambda t: t[0])
+        out[arm] = (cg.median(normal), cg.median([ir for ir, _ in v]), top, small)
+    return out
+
+
+def describe(t):
+    ir, r = t
+    return "{} `{}` ({} it, {} obstacle spheres + {} boxes + {} cylinders)".format(
+        cg.fmt_int(ir), r["case"], r["iterations"], r["spheres"], r["boxes"], r["cylinders"])
+
+
+def main():
+    here = os.path.dirname(os.path.abspath(__file__))
+    root = os.path.dirname(os.path.dirname(here))
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--build", default=os.path.join(root, "build", "release"), help="release build directory")
+    ap.add_argument("--out", default=os.path.join(root, "build", "release", "bench", "track_budget"))
+    ap.add_argument("--budgets", type=int, nargs="+", default=[1, 2, 4, 8])
+    ap.add_argument("--runs", type=int, default=40, help="runs per sweep (0: no sweeps)")
+    ap.add_argument("--seed", type=int, default=7)
+    a = ap.parse_args()
+    if any(n < 1 for n in a.budgets) or a.runs < 0:
+        sys.exit("track_budget: budgets must be >= 1 and runs >= 0")
+    exe = os.path.join(a.build, "bench", "cfik_worst_case")
+    sweep = os.path.join(a.build, "tools", "cfik_sweep")
+    for f in [exe] + ([sweep] if a.runs else []):
+        if not os.path.exists(f):
+            sys.exit("track_budget: %s not built (cmake --build --preset release)" % f)
+
+    print("Track calls of the worst-case corpus under callgrind (Ir per call).\n")
+    print("| track_iterations | arm | normal-step median | max / median (corpus + normal) | most expensive call | "
+          "most expensive call without the full-capacity scene | that / normal median |")
+    print("|---:|---|---:|---:|---|---|---:|")
+    for n in a.budgets:
+        d = os.path.join(a.out, "callgrind_t%d" % n)
+        os.makedirs(d, exist_ok=True)
+        for arm, (normal_med, all_med, top, small) in cost(exe, d, n).items():
+            print("| {} | {} | {} | {:.1f} | {} | {} | {:.2f} |".format(
+                n, arm, cg.fmt_int(normal_med), top[0] / all_med, describe(top), describe(small),
+                small[0] / normal_med))
+    sys.stdout.flush()
+    if a.runs == 0:
+        return
+
+    print("\nSweeps of the paper scenarios (cfik_sweep --runs {} --seed {}, scenario rate).\n".format(a.runs, a.seed))
+    print("| track_iterations | scenario | runs with a collision | min clearance (m) | hold cycles (all runs) | "
+          "worst EE error per run, p50 / max (m) |")
+    print("|---:|---|---:|---:|---:|---|")
+    for n in a.budgets:
+        for name in SCENARIOS:
+            src = os.path.join(root, "tools", "scenarios", name + ".yaml")
+            with open(src) as f:
+                text = with_budget(f.read(), n)
+            yaml_path = os.path.join(a.out, "%s_t%d.yaml" % (name, n))
+            with open(yaml_path, "w") as f:
+                f.write(text)
+            d = os.path.join(a.out, "sweep_%s_t%d" % (name, n))
+            # Exit status 1 means a run collided: that is a result here, not an error.
+            rc = subprocess.call([sweep, yaml_path, "--runs", str(a.runs), "--seed", str(a.seed), "--out", d],
+                                 stdout=subprocess.DEVNULL)
+            summary = os.path.join(d, "summary.json")
+            if rc not in (0, 1) or not os.path.exists(summary):
+                sys.exit("track_budget: cfik_sweep failed (exit status %d) on %s" % (rc, yaml_path))
+            with open(summary) as f:
+                s = json.load(f)
+            e = s["max_ee_error_m"]
+            print("| {} | {} | {} / {} | {:.4f} | {} | {:.3f} / {:.3f} |".format(
+                n, name, s["runs_with_collision"], s["runs"], s["min_clearance_m"], s["holds"], e["p50"], e["max"]))
+            sys.stdout.flush()
+
+
+if __name__ == "__main__":
+    main()
