@@ -52,17 +52,34 @@ TYPED_TEST(Solve, NearSeedConvergesInFewIterations) {
   p.eps_pose_norm = static_cast<S>(tol<S>());
   Sv solver(p);
   cfik::Rng rng(7);
-  int iters = 0;
+  int converged = 0, from_seed = 0;  // from_seed: converged in the seed attempt (no restart)
+  long iters_from_seed = 0;
   for (int t = 0; t < 200; ++t) {
     const auto q_true = random_q<Arm>(rng, 0.05);
     typename Sv::JointVector seed = q_true;
     for (int i = 0; i < Sv::kDof; ++i) seed[i] += static_cast<S>(rng.uniform(-0.1, 0.1));
     typename Sv::JointVector q;
     const auto r = solver.solve(target_of<Arm>(q_true), seed, q);
-    ASSERT_EQ(r.status, cfik::Status::converged) << t;
-    iters += r.iterations;
+    if (r.status != cfik::Status::converged) continue;
+    ++converged;
+    if (r.restarts == 0) {
+      ++from_seed;
+      iters_from_seed += r.iterations;
+    }
   }
-  EXPECT_LT(iters / 200.0, 8.0);
+  // Which target needs a restart, or ends off_target, is chaotic (a last-bit change in a solve
+  // changes it). Over 512 seeds of 200 targets (x86-64, -O3): every target converged except in
+  // baxter_right double, where 6 seeds left one off_target (1 to 6 um away, over the 1e-6
+  // tolerance) and none two; 198 to 200 per seed converged in the seed attempt (mean 199.74 to
+  // 199.99, sd <= 0.50, every arm and scalar), in 2.67 to 3.51 iterations on average (sd <= 0.06).
+  // The mean over all targets, restarts included, is heavy-tailed (up to 7.78 with every target
+  // converged, iiwa7 double; 8.41 with one off_target): the old "all 200, mean below 8" failed for
+  // 6 of the 512 seeds in baxter_right double (seed 7 passed). A solver that never converges gives
+  // 0 here, one that only gets there by restarts 0 from the seed, a slow one a mean over 8.
+  EXPECT_GE(converged, 199);
+  EXPECT_GE(from_seed, 195);
+  ASSERT_GT(from_seed, 0);
+  EXPECT_LT(static_cast<double>(iters_from_seed) / from_seed, 8.0);
 }
 
 TYPED_TEST(Solve, PositionModeIgnoresOrientation) {

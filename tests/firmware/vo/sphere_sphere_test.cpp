@@ -200,7 +200,11 @@ TEST(SphereSphere, SignMatchesSampledMembership) {
   std::printf("sphere/sphere sign: %d inside, %d outside, %d excluded (margin ||v|| dt / 2 + 1e-9)\n",
               inside, outside, excluded);
   EXPECT_EQ(wrong, 0);
-  EXPECT_GT(inside, cfik_test::kSignCases / 5);
+  // The counts only show that both signs were sampled: random geometry, not chaotic (a change in
+  // rounding moves only cases within 1e-9 of the boundary). Inside is 23.6% (16 seeds of 100,000
+  // cases); of 128 seeds of the 1,200 cases of the sanitizer and qemu builds, 226 to 314 (mean
+  // 281, sd 13; seed 11 gives 270): more than a fifth failed for one. A tenth is 12 sd below.
+  EXPECT_GT(inside, cfik_test::kSignCases / 10);
   EXPECT_GT(outside, cfik_test::kSignCases / 5);
   EXPECT_LT(excluded, cfik_test::kSignCases / 50);
 }
@@ -223,7 +227,11 @@ TEST(SphereSphere, ValueMatchesBruteForceDistance) {
   }
   std::printf("sphere/sphere value: %d inside, %d outside, worst relative error %.3g\n", n_in,
               n_out, worst);
-  EXPECT_GT(n_in, cfik_test::kValueCases / 5);
+  // Both signs were sampled: random geometry, not chaotic. Inside is about 24%: of 128 seeds of
+  // the 100 cases of the sanitizer and qemu builds, 11 to 36 (mean 23.9, sd 4.2; seed 12 gives
+  // 28), so more than a fifth failed for 25 of them. More than a twentieth is 4.3 sd below the
+  // mean (binomial P(at most 5) about 5e-7). With 4,000 cases: 916 to 992 (16 seeds).
+  EXPECT_GT(n_in, cfik_test::kValueCases / 20);
   EXPECT_GT(n_out, cfik_test::kValueCases / 5);
 }
 
