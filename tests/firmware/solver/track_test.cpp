@@ -1,6 +1,8 @@
 // Solver::track: limits and velocity limits, convergence over successive control steps, and the
 // behaviour with an obstacle driving straight at the arm (evading, then clear) or at a sphere
 // no joint can move (hold).
+#include <limits>
+
 #include <gtest/gtest.h>
 
 #include "cfik/scene.hpp"
@@ -75,6 +77,42 @@ TYPED_TEST(Track, FarTargetMovesAtMostVmaxDt) {
     const auto r = solver.track(target, q, S(0.004), q_cmd);
     EXPECT_EQ(r.status, cfik::Status::off_target);
     expect_step_ok<typename Sv::JointVector, Chain>(q, q_cmd, 0.004);
+  }
+}
+
+// A joint may arrive up to the input tolerance outside its limit (joint_limits.hpp: 1e-9 rad, or
+// two ulps in float), and the command must still be within vmax dt of it, not of the limit it is
+// clamped to. Every joint just outside its minimum (then its maximum), the target at the middle
+// of the range so that the joints step away from the limit by the whole vmax dt.
+TYPED_TEST(Track, JointJustOutsideItsLimitMovesAtMostVmaxDt) {
+  using Arm = TypeParam;
+  using S = typename Arm::S;
+  using Chain = typename Arm::Chain;
+  using Sv = cfik::Solver<Chain, typename Arm::Spheres, S>;
+  Sv solver;
+  const double dt = 0.01;
+  for (const bool at_min : {true, false}) {
+    typename Sv::JointVector q_now;
+    for (int i = 0; i < Sv::kDof; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      const double limit = at_min ? Chain::kQMin[k] : Chain::kQMax[k];
+      const double tol = cfik::solver_detail::limit_tolerance<S>(limit);
+      S v = static_cast<S>(at_min ? limit - 0.9 * tol : limit + 0.9 * tol);
+      // Rounding to S may have gone past the tolerance: back towards the limit until inside it.
+      while (std::abs(static_cast<double>(v) - limit) > tol) v = std::nextafter(v, static_cast<S>(limit));
+      ASSERT_TRUE(at_min ? static_cast<double>(v) < limit : static_cast<double>(v) > limit) << i;
+      q_now[i] = v;
+    }
+    typename Sv::JointVector q_cmd;
+    const auto r = solver.track(target_of<Arm>(mid_q<Arm>()), q_now, static_cast<S>(dt), q_cmd);
+    ASSERT_NE(r.status, cfik::Status::invalid_input) << "the input tolerance, not the test, is off";
+    expect_step_ok<typename Sv::JointVector, Chain>(q_now, q_cmd, dt);
+    int full_steps = 0;  // joints that moved away from the limit by (nearly) the whole vmax dt
+    for (int i = 0; i < Sv::kDof; ++i) {
+      const double moved = (static_cast<double>(q_cmd[i]) - static_cast<double>(q_now[i])) * (at_min ? 1 : -1);
+      if (moved > 0.999 * Chain::kVMax[static_cast<std::size_t>(i)] * static_cast<double>(static_cast<S>(dt))) ++full_steps;
+    }
+    EXPECT_GT(full_steps, 0) << "no joint stepped away by vmax dt: the case does not test the bound";
   }
 }
 

@@ -152,7 +152,11 @@ class SolverBase {
   }
 
   // [lo_, hi_] = [q_min, q_max] intersected with q0 -+ vmax dt, rounded inwards so that even in
-  // float |q - q0| <= vmax dt holds exactly (checked in double).
+  // float |q - q0| <= vmax dt holds exactly (checked in double). track passes q_now itself, not
+  // q_now clamped into the limits: inputs_valid accepts a joint up to two ulps outside its limit,
+  // and a box around the clamped value would let the command move that much more than vmax dt
+  // (float, measured). The box is empty only if the joint is outside its limit by more than
+  // vmax dt (a dt_s of a few ulps / vmax): then it is the clamped value, inside the limits.
   void velocity_box(const JointVector& q0, S dt_s) noexcept {
     const S inf = std::numeric_limits<S>::infinity();
     for (int i = 0; i < kDof; ++i) {
@@ -164,6 +168,7 @@ class SolverBase {
       while (static_cast<double>(hi) - qd > vd && hi > q0[i]) hi = std::nextafter(hi, -inf);
       lo_[i] = lo > q_min_[i] ? lo : q_min_[i];
       hi_[i] = hi < q_max_[i] ? hi : q_max_[i];
+      if (lo_[i] > hi_[i]) lo_[i] = hi_[i] = solver_detail::clamp(q0[i], q_min_[i], q_max_[i]);
       step_cap_[i] = v_max_[i] * dt_s;
     }
   }

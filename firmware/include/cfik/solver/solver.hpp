@@ -237,7 +237,7 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
     core_.set_target(target);
     JointVector q0 = q_now;
     clamp_into_limits(q0);
-    velocity_box(q0, dt_s);
+    velocity_box(q_now, dt_s);  // around q_now: the bound is on |q_cmd - q_now| (base.hpp)
     if (obstacles) {
       Chain::link_frames(q0, core_.frames());
       Spheres::centres(core_.frames(), core_.centres0());
