@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <random>
@@ -84,6 +85,37 @@ TYPED_TEST(Dls, FailsWithoutDampingOnASingularJacobianAndOnNaN) {
   auto J_nan = this->random_jacobian();
   J_nan(0, 3) = std::numeric_limits<Sc>::quiet_NaN();
   EXPECT_FALSE(cfik::solver_detail::dls(J_nan, this->random_error(), Sc(1e-2), dq, &P));
+}
+
+// A rank-deficient J J^T with entries of order 1e3 (avoidance rows are that large) and the
+// default damping 1e-6: in float, eps max A_ii is 5e-4, so the damping alone does not keep the
+// pivots positive in rounding, and the factorisation used to fail (track then held the arm, see
+// dls.hpp). The step must exist and solve the normal equations with the damping raised to the
+// floor 2 (R + 1) eps max_i A_ii (recomputed here in double from J), to the accuracy the
+// system's condition number kappa = (max_i A_ii + l2) / l2 allows: 10 kappa eps (the worst case
+// here is about 0.4 of that, R = 3 in double). The projector is far better conditioned.
+TYPED_TEST(Dls, DampingBelowTheScalarsResolutionIsRaised) {
+  using Sc = typename TestFixture::Scalar;
+  constexpr int kR = TestFixture::R;
+  constexpr double eps = std::numeric_limits<Sc>::epsilon();
+  constexpr double kProjectorTol = std::is_same_v<Sc, float> ? 1e-5 : TestFixture::kTol;
+  for (int n = 0; n < 100; ++n) {
+    auto J = this->random_jacobian();
+    J.row(kR - 1) = J.row(kR - 2);  // exactly singular J J^T
+    J *= Sc(40);
+    const auto e = this->random_error();
+    typename TestFixture::Step dq;
+    typename TestFixture::Proj P;
+    ASSERT_TRUE(cfik::solver_detail::dls(J, e, Sc(1e-6), dq, &P)) << "case " << n;
+    ASSERT_TRUE(dq.allFinite() && P.allFinite()) << "case " << n;
+    const Eigen::Matrix<double, kR, TestFixture::N> Jd = J.template cast<double>();
+    const double max_diag = (Jd * Jd.transpose()).diagonal().maxCoeff();
+    const double l2 = std::max(1e-6, 2.0 * (kR + 1) * eps * max_diag);
+    double step_residual = 0.0, projector_residual = 0.0;
+    TestFixture::residuals(J, e, l2, dq, P, step_residual, projector_residual);
+    EXPECT_LE(step_residual, 10.0 * (max_diag + l2) / l2 * eps) << "case " << n;
+    EXPECT_LE(projector_residual, kProjectorTol) << "case " << n;
+  }
 }
 
 }  // namespace

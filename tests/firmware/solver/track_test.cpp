@@ -1,6 +1,7 @@
 // Solver::track: limits and velocity limits, convergence over successive control steps, and the
 // behaviour with an obstacle driving straight at the arm (evading, then clear) or at a sphere
 // no joint can move (hold).
+#include <algorithm>
 #include <limits>
 
 #include <gtest/gtest.h>
@@ -157,12 +158,36 @@ double hold_psi(const Q& q, const SceneT& scene, double dt, double margin) {
   return static_cast<double>(cfik::constraint_gradient<Chain, typename Arm::Spheres>(q, q, scene, cfg, g).psi_max);
 }
 
+// Whether the segment p + s u, s in [0, length], comes within radius + extra of a robot sphere
+// that no joint can move away at q: every joint alone moves its centre by less than 1 mm per rad
+// (finite differences of 1e-3 rad, independent of the solver's Jacobians and speed bounds).
+template <class Arm, class Q, class C>
+bool path_meets_a_fixed_sphere(const Q& q, const C& c0, const Eigen::Vector3d& p, const Eigen::Vector3d& u,
+                               double length, double extra) {
+  using Spheres = typename Arm::Spheres;
+  for (int k = 0; k < Spheres::kSpheres; ++k) {
+    bool fixed = true;
+    for (int j = 0; j < Q::RowsAtCompileTime && fixed; ++j) {
+      Q qp = q;
+      qp[j] += static_cast<typename Q::Scalar>(1e-3);
+      fixed = (centres_of<Arm>(qp).col(k) - c0.col(k)).norm() < 1e-3 * 1e-3;
+    }
+    if (!fixed) continue;
+    const double s = std::clamp((c0.col(k) - p).dot(u), 0.0, length);
+    if ((p + s * u - c0.col(k)).norm() < Spheres::kRadius[static_cast<std::size_t>(k)] + extra) return true;
+  }
+  return false;
+}
+
 TYPED_TEST(Track, ObstacleDrivingStraightAtTheArm) {
   // An obstacle aimed at the sphere second from the tip, 0.9 m away at 0.3 m/s, until it reaches
   // where that sphere started. Every step: converged / off_target leave no overlap at the end of
   // the step (the obstacle moved on by v dt); evading lowers the worst psi against holding;
   // hold returns q_now; a predicted collision is never answered by hold while evasion exists
-  // (the first predicted step).
+  // (the first predicted step). Set-ups whose obstacle path, extrapolated over tau, passes
+  // within reach of a sphere no joint moves (iiwa7's base spheres) are drawn again: there, hold
+  // is the right answer (TrackHold.HoldsWhenNoJointCanLowerPsi), and with the set-ups drawn from one seed that
+  // happened in 10 to 11 of 64 seeds for iiwa7 (helper audit, 2026-12-17).
   using Arm = TypeParam;
   using S = typename Arm::S;
   using Chain = typename Arm::Chain;
@@ -173,15 +198,19 @@ TYPED_TEST(Track, ObstacleDrivingStraightAtTheArm) {
   Sv solver(p);
   cfik::Rng rng(12);
   const double dt = 0.01, r_A = 0.08, speed = 0.3;
+  const double margin = 0.05, reach_m = 0.9 + speed * static_cast<double>(p.tau_s);
+  constexpr int kRuns = 6;
   int evading_seen = 0, first_predicted_ok = 0, runs = 0, clean_runs = 0;
-  for (int t = 0; t < 6; ++t) {
+  for (int t = 0; runs < kRuns && t < 20 * kRuns; ++t) {
     auto q = random_q<Arm>(rng, 0.2);
     const auto target = target_of<Arm>(q);  // keep the current pose if possible
     const int m = Spheres::kSpheres - 2;
-    const Eigen::Vector3d p_m = centres_of<Arm>(q).col(m);
+    const auto c0 = centres_of<Arm>(q);
+    const Eigen::Vector3d p_m = c0.col(m);
     const Eigen::Vector3d dir = Eigen::Vector3d(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)).normalized();
     Eigen::Vector3d p_A = p_m + dir * 0.9;
     const Eigen::Vector3d v_A = -dir * speed;
+    if (path_meets_a_fixed_sphere<Arm>(q, c0, p_A, -dir, reach_m, r_A + margin)) continue;
     bool predicted = false, hit = false;
     ++runs;
     for (int step = 0; step < static_cast<int>(0.9 / speed / dt); ++step) {
@@ -229,6 +258,7 @@ TYPED_TEST(Track, ObstacleDrivingStraightAtTheArm) {
     EXPECT_TRUE(predicted);
     if (!hit) ++clean_runs;
   }
+  ASSERT_EQ(runs, kRuns);
   EXPECT_EQ(first_predicted_ok, runs);
   this->RecordProperty("evading_steps", evading_seen);
   // Velocity obstacles with a 5 cm margin: the arm gets out of the way in most runs (an obstacle

@@ -4,19 +4,38 @@
 // Real-time safe: yes (fixed-size Eigen, no allocation).
 #pragma once
 
+#include <limits>
+
 #include <Eigen/Core>
 
 #include "cfik/solver/cholesky.hpp"
 
 namespace cfik::solver_detail {
 
-/// dq = J^T (J J^T + lambda2 I)^-1 e. When N is given it receives the (damped) null-space
-/// projector I - J^T (J J^T + lambda2 I)^-1 J. Returns false when the factorisation failed.
+/// Damping below what S can resolve on A = J J^T does not keep A + lambda2 I positive definite
+/// in rounding: a Cholesky pivot can come out <= 0 (float: lambda2 = 1e-6 against max A_ii up to
+/// 4e3 with avoidance rows, where eps max A_ii is 5e-4; measured in
+/// Track.ObstacleDrivingStraightAtTheArm, IiwaF). A positive lambda2 is raised to
+/// 2 (R + 1) eps max_i A_ii, a bound of the order of Cholesky's backward error. In double that
+/// is about 1e-11 at the largest A seen, far below the default lambda2 >= 1e-6, so double
+/// results are unchanged. lambda2 = 0 (undamped) is left as it is.
+template <typename S, int R>
+inline S damping_floor(const Eigen::Matrix<S, R, R>& A, S lambda2) noexcept {
+  if (!(lambda2 > S(0))) return lambda2;
+  S max_diag = S(0);
+  for (int i = 0; i < R; ++i) max_diag = A(i, i) > max_diag ? A(i, i) : max_diag;
+  const S floor = S(2 * (R + 1)) * std::numeric_limits<S>::epsilon() * max_diag;
+  return lambda2 > floor ? lambda2 : floor;
+}
+
+/// dq = J^T (J J^T + lambda2 I)^-1 e, lambda2 raised to damping_floor. When N is given it
+/// receives the (damped) null-space projector I - J^T (J J^T + lambda2 I)^-1 J. Returns false
+/// when the factorisation failed (lambda2 = 0 on a singular J, or NaN).
 template <typename S, int R, int N>
 inline bool dls(const Eigen::Matrix<S, R, N>& J, const Eigen::Matrix<S, R, 1>& e, S lambda2,
                 Eigen::Matrix<S, N, 1>& dq, Eigen::Matrix<S, N, N>* null_projector) noexcept {
   Eigen::Matrix<S, R, R> A = J * J.transpose();
-  A.diagonal().array() += lambda2;
+  A.diagonal().array() += damping_floor(A, lambda2);
   Eigen::Matrix<S, R, R> L;
   if (!cholesky_factor(A, L)) return false;
   Eigen::Matrix<S, R, 1> y = e;
