@@ -2,7 +2,7 @@
 #   cfik_solver_solve_test     solve: random targets (independent FK), wrap rule, point tasks
 #   cfik_solver_track_test     track: limits, velocity limits, convergence, holding / evading
 #   cfik_solver_invalid_test   every invalid input: its status and safe outputs
-#   cfik_solver_gradient_test  grad psi(q) vs central differences of the summed psi(q)
+#   cfik_solver_gradient_test  grad psi(q) vs finite differences of the summed psi(q)
 #   cfik_solver_property_test  random scenes: limits, velocity limits, brute-force geometry
 #   cfik_solver_section52_test the paper's Section 5.2 example (Baxter right arm)
 #   cfik_solver_worst_case_test the budget contract over bench/worst_case's corpus (both arms)

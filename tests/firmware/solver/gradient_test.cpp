@@ -1,7 +1,11 @@
-// grad psi(q) = sum_m J_m(q)^T d psi / d p_m (constraints.hpp) against central finite
-// differences of the summed psi(q) = sum over pairs of max(psi, 0), for sphere obstacles (moving
-// and static velocity models) and static boxes and cylinders, on baxter_right and iiwa7.
+// grad psi(q) = sum_m J_m(q)^T d psi / d p_m (constraints.hpp) against finite differences of the
+// summed psi(q) = sum over pairs of max(psi, 0), for sphere obstacles (moving and static velocity
+// models) and static boxes and cylinders, on baxter_right and iiwa7. psi is piecewise smooth:
+// points where the differences do not measure the derivative are skipped (check_gradients).
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
 
 #include "cfik/scene.hpp"
 #include "cfik/solver/constraints.hpp"
@@ -76,24 +80,51 @@ void check_gradients(bool spheres, bool shapes, double dt, int seed) {
     Q grad;
     const auto ev = cfik::constraint_gradient<Chain, Spheres>(q, q0, scene, cfg, grad);
     if (ev.active == 0) continue;
-    // Away from the kinks of max(psi, 0) and of the active set: every pair |psi| > 1e-4, and
-    // the value is not changing pair membership within the difference step.
+    const double tol = 2e-4 * std::max(1.0, grad.cwiseAbs().maxCoeff());
+    // Differences along each joint j on the stencil -h, -h/2, 0, h/2, h (f(0) = ev.psi_sum):
+    //   fw = (4 f(h/2) - 3 f(0) - f(h)) / h,  bw = (3 f(0) - 4 f(-h/2) + f(-h)) / h
+    // (second-order one-sided), compared with fd = (fw + bw) / 2 = 2 c(h/2) - c(h), where
+    // c(s) = (f(s) - f(-s)) / (2 s). The case is skipped, as a point where differences with
+    // step h do not measure the derivative, when for some j:
+    //  - the count of pairs with psi > 0 or the overlap flag differs at +-h (a pair's psi crossing
+    //    0: the kink of max(psi, 0); a sphere pair's overlap onset, where psi jumps);
+    //  - |fw - bw| > tol / 2: a kink (slope jump) within +-h, or a curvature jump too large for
+    //    the step (e.g. t* reaching tau, where psi is only C^1). A kink on one side leaves the
+    //    other side's difference exact and moves fd by exactly half of fw - bw, so a kink that
+    //    passes costs at most tol / 4. Curvature does not trip it (fw - bw = O(h^3) for a smooth
+    //    psi sum), unlike first-order one-sided differences (h f''). Kinks met over many seeds,
+    //    all of static shapes (docs/collision.md, "Gradients"): the centre path grazing an edge
+    //    or the rim (min sd crossing 0 there), the minimiser jumping (motion nearly parallel to a
+    //    face), the end point x(tau) on an inside ridge, the path crossing a cylinder's axis;
+    //  - |c(h) - c(h/2)| > tol / 2: not converged (h^2 f''' / 8, and fd's truncation error is 2/3
+    //    of that), e.g. a sphere pair a few um from contact, where d psi / d c ~ 1 / cos(alpha)
+    //    changes on the scale of h.
+    // Otherwise |grad - fd| <= tol: a correct gradient passes with margin, and the skips depend
+    // on psi alone, never on the gradient under test.
     const double h = 1e-6;
     Q fd;
     bool smooth = true;
     for (int j = 0; j < Chain::kDof && smooth; ++j) {
-      Q qp = q, qm = q;
-      qp[j] += h;
-      qm[j] -= h;
-      Q g_unused;
-      const auto ep = cfik::constraint_gradient<Chain, Spheres>(qp, q0, scene, cfg, g_unused);
-      const auto em = cfik::constraint_gradient<Chain, Spheres>(qm, q0, scene, cfg, g_unused);
-      smooth = ep.active == ev.active && em.active == ev.active && ep.overlap == ev.overlap && em.overlap == ev.overlap;
-      fd[j] = (ep.psi_sum - em.psi_sum) / (2 * h);
+      const double step[4] = {-h, -h / 2, h / 2, h};
+      double f[4];
+      for (int k = 0; k < 4; ++k) {
+        Q qs = q;
+        qs[j] += step[k];
+        Q g_unused;
+        const auto es = cfik::constraint_gradient<Chain, Spheres>(qs, q0, scene, cfg, g_unused);
+        f[k] = es.psi_sum;
+        const bool end = k == 0 || k == 3;
+        if (end && (es.active != ev.active || es.overlap != ev.overlap)) smooth = false;
+      }
+      const double fw = (4 * f[2] - 3 * ev.psi_sum - f[3]) / h;
+      const double bw = (3 * ev.psi_sum - 4 * f[1] + f[0]) / h;
+      const double c_h = (f[3] - f[0]) / (2 * h);
+      const double c_h2 = (f[2] - f[1]) / h;
+      smooth = smooth && std::abs(fw - bw) <= tol / 2 && std::abs(c_h - c_h2) <= tol / 2;
+      fd[j] = (fw + bw) / 2;
     }
     if (!smooth) continue;
-    const double scale = std::max(1.0, grad.cwiseAbs().maxCoeff());
-    EXPECT_LE((grad - fd).cwiseAbs().maxCoeff(), 2e-4 * scale)
+    EXPECT_LE((grad - fd).cwiseAbs().maxCoeff(), tol)
         << "case " << t << "\n grad " << grad.transpose() << "\n fd   " << fd.transpose();
     ++checked;
   }
