@@ -99,8 +99,9 @@ void check_gradients(bool spheres, bool shapes, double dt, int seed) {
     //  - |c(h) - c(h/2)| > tol / 2: not converged (h^2 f''' / 8, and fd's truncation error is 2/3
     //    of that), e.g. a sphere pair a few um from contact, where d psi / d c ~ 1 / cos(alpha)
     //    changes on the scale of h.
-    // Otherwise |grad - fd| <= tol: a correct gradient passes with margin, and the skips depend
-    // on psi alone, never on the gradient under test.
+    // Otherwise |grad - fd| <= tol: a correct gradient passes with margin. The skips depend on
+    // psi values and on tol's scale max(1, |grad|): a gradient too large makes them rarer, never
+    // more frequent, so no wrong gradient hides behind them.
     const double h = 1e-6;
     Q fd;
     bool smooth = true;
