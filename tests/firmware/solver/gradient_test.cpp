@@ -100,8 +100,8 @@ void check_gradients(bool spheres, bool shapes, double dt, int seed) {
     //    of that), e.g. a sphere pair a few um from contact, where d psi / d c ~ 1 / cos(alpha)
     //    changes on the scale of h.
     // Otherwise |grad - fd| <= tol: a correct gradient passes with margin. The skips depend on
-    // psi values and on tol's scale max(1, |grad|): a gradient too large makes them rarer, never
-    // more frequent, so no wrong gradient hides behind them.
+    // psi values and on tol's scale max(1, |grad|), so a wrong gradient's size changes how strict
+    // they are; mutants with one term scaled by 1.01 or 1.001 still fail (measured 2026-12-17).
     const double h = 1e-6;
     Q fd;
     bool smooth = true;
