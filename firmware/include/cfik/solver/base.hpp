@@ -153,10 +153,11 @@ class SolverBase {
 
   // [lo_, hi_] = [q_min, q_max] intersected with q0 -+ vmax dt, rounded inwards so that even in
   // float |q - q0| <= vmax dt holds exactly (checked in double). track passes q_now itself, not
-  // q_now clamped into the limits: inputs_valid accepts a joint up to two ulps outside its limit,
-  // and a box around the clamped value would let the command move that much more than vmax dt
-  // (float, measured). The box is empty only if the joint is outside its limit by more than
-  // vmax dt (a dt_s of a few ulps / vmax): then it is the clamped value, inside the limits.
+  // q_now clamped into the limits: inputs_valid accepts a joint up to 1e-9 rad (float: two ulps)
+  // outside its limit, and a box around the clamped value let the command move that much more
+  // than vmax dt (Track.JointJustOutsideItsLimitMovesAtMostVmaxDt). The box is empty only if the
+  // joint is outside its limit by more than vmax dt (a dt_s below 1e-9 rad / vmax): then it is
+  // the clamped value, inside the limits.
   void velocity_box(const JointVector& q0, S dt_s) noexcept {
     const S inf = std::numeric_limits<S>::infinity();
     for (int i = 0; i < kDof; ++i) {
