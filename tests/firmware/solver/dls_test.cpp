@@ -92,8 +92,9 @@ TYPED_TEST(Dls, FailsWithoutDampingOnASingularJacobianAndOnNaN) {
 // pivots positive in rounding, and the factorisation used to fail (track then held the arm, see
 // dls.hpp). The step must exist and solve the normal equations with the damping raised to the
 // floor 2 (R + 1) eps max_i A_ii (recomputed here in double from J), to the accuracy the
-// system's condition number kappa = (max_i A_ii + l2) / l2 allows: 10 kappa eps (the worst case
-// here is about 0.4 of that, R = 3 in double). The projector is far better conditioned.
+// system's condition number kappa = (max_i A_ii + l2) / l2 allows: 10 kappa eps (the worst of
+// the 100 cases uses 0.015 to 0.17 of it, by scalar and R). The projector is far better
+// conditioned.
 TYPED_TEST(Dls, DampingBelowTheScalarsResolutionIsRaised) {
   using Sc = typename TestFixture::Scalar;
   constexpr int kR = TestFixture::R;

@@ -185,9 +185,10 @@ TYPED_TEST(Track, ObstacleDrivingStraightAtTheArm) {
   // the step (the obstacle moved on by v dt); evading lowers the worst psi against holding;
   // hold returns q_now; a predicted collision is never answered by hold while evasion exists
   // (the first predicted step). Set-ups whose obstacle path, extrapolated over tau, passes
-  // within reach of a sphere no joint moves (iiwa7's base spheres) are drawn again: there, hold
-  // is the right answer (TrackHold.HoldsWhenNoJointCanLowerPsi), and with the set-ups drawn from one seed that
-  // happened in 10 to 11 of 64 seeds for iiwa7 (helper audit, 2026-12-17).
+  // within reach of a sphere no joint moves (iiwa7's base spheres) are drawn again: there hold
+  // is the right answer (TrackHold.HoldsWhenNoJointCanLowerPsi). Over 64 other seeds (2026-12-17)
+  // iiwa7 held at the first predicted step in 10 (double) and 11 (float) of them; with the
+  // redraw in 0 and 2 (float), and those 2 were the DLS damping floor (dls.hpp); now 0 of 64.
   using Arm = TypeParam;
   using S = typename Arm::S;
   using Chain = typename Arm::Chain;
