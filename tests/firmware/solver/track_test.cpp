@@ -188,7 +188,7 @@ TYPED_TEST(Track, ObstacleDrivingStraightAtTheArm) {
   // within reach of a sphere no joint moves (iiwa7's base spheres) are drawn again: there hold
   // is the right answer (TrackHold.HoldsWhenNoJointCanLowerPsi). Over 64 other seeds (2026-12-17)
   // iiwa7 held at the first predicted step in 10 (double) and 11 (float) of them; with the
-  // redraw in 0 and 2 (float), and those 2 were the DLS damping floor (dls.hpp); now 0 of 64.
+  // redraw in 0 (double) and 2 (float), those 2 from the DLS damping (dls.hpp); now 0 of 64.
   using Arm = TypeParam;
   using S = typename Arm::S;
   using Chain = typename Arm::Chain;
