@@ -7,9 +7,9 @@ target_link_libraries(cfik_firmware INTERFACE cfik_models Eigen3::Eigen)
 target_compile_definitions(cfik_firmware INTERFACE EIGEN_MPL2_ONLY)
 
 file(GLOB _cfik_fw_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
-# A compile-only check (nothing links it). CFIK_FIRMWARE_CHECK=OFF in the debug preset (the
-# sanitizer flags leave -Wmaybe-uninitialized a warning) and in aarch64 (LP64 like the host);
-# release and armhf (ILP32, the stricter -Wconversion test) run it.
+# A compile-only check (nothing links it). CFIK_FIRMWARE_CHECK=OFF in the debug preset (build
+# time: it checks the same sources as release) and in aarch64 (LP64 like the host); release and
+# armhf (ILP32, the stricter -Wconversion test) run it.
 if(_cfik_fw_sources AND CFIK_FIRMWARE_CHECK)
   add_library(cfik_firmware_check STATIC ${_cfik_fw_sources})
   target_link_libraries(cfik_firmware_check PUBLIC cfik_firmware)

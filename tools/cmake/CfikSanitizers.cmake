@@ -17,9 +17,4 @@ if(CFIK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=${CFIK_UBSAN_ACCESS_CHECKS}
                       -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
-  # GCC 12 at -O1 with the sanitizers reports -Wmaybe-uninitialized inside Eigen's fixed-size
-  # assignment (e.g. `const Mat3<S> R_OB = X_BO.R.transpose();`, vo/swept.hpp), where every
-  # coefficient is written before it is read. It stays a warning here; the release build keeps
-  # it an error (-Werror on firmware), and UBSan/ASan check the run itself.
-  add_compile_options(-Wno-error=maybe-uninitialized)
 endif()

@@ -2,6 +2,7 @@
 // behaviour with an obstacle driving straight at the arm (evading, then clear) or at a sphere
 // no joint can move (hold).
 #include <algorithm>
+#include <array>
 #include <limits>
 
 #include <gtest/gtest.h>
@@ -165,14 +166,17 @@ template <class Arm, class Q, class C>
 bool path_meets_a_fixed_sphere(const Q& q, const C& c0, const Eigen::Vector3d& p, const Eigen::Vector3d& u,
                                double length, double extra) {
   using Spheres = typename Arm::Spheres;
-  for (int k = 0; k < Spheres::kSpheres; ++k) {
-    bool fixed = true;
-    for (int j = 0; j < Q::RowsAtCompileTime && fixed; ++j) {
-      Q qp = q;
-      qp[j] += static_cast<typename Q::Scalar>(1e-3);
-      fixed = (centres_of<Arm>(qp).col(k) - c0.col(k)).norm() < 1e-3 * 1e-3;
+  std::array<double, Spheres::kSpheres> moved{};  // max over joints of |centre shift| (m)
+  for (int j = 0; j < Q::RowsAtCompileTime; ++j) {
+    Q qp = q;
+    qp[j] += static_cast<typename Q::Scalar>(1e-3);
+    const auto c = centres_of<Arm>(qp);
+    for (int k = 0; k < Spheres::kSpheres; ++k) {
+      moved[static_cast<std::size_t>(k)] = std::max(moved[static_cast<std::size_t>(k)], (c.col(k) - c0.col(k)).norm());
     }
-    if (!fixed) continue;
+  }
+  for (int k = 0; k < Spheres::kSpheres; ++k) {
+    if (!(moved[static_cast<std::size_t>(k)] < 1e-3 * 1e-3)) continue;
     const double s = std::clamp((c0.col(k) - p).dot(u), 0.0, length);
     if ((p + s * u - c0.col(k)).norm() < Spheres::kRadius[static_cast<std::size_t>(k)] + extra) return true;
   }
