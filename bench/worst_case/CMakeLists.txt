@@ -2,6 +2,8 @@
 #   cfik_worst_case        every corpus call once; CSV of iterations / status / contract;
 #                          --callgrind: one callgrind dump per solver call (callgrind_report.py)
 #   cfik_bench_worst_case  Google Benchmark host timing per arm x entry point x case family
+#   cfik_scenario_track    the paper scenarios' track calls, each run again on its own (--callgrind:
+#                          one dump per call, scenario_report.py)
 # The corpus reuses bench/ik_protocol (random reachable targets, rng, arm traits) and
 # bench/track (the walking person). tests/firmware/solver/worst_case_test.cpp asserts the
 # budget contract over the same corpus.
@@ -29,4 +31,13 @@ if(CFIK_BUILD_TESTS)
   add_test(NAME cfik_worst_case_track_budget_1
            COMMAND cfik_worst_case --track-steps 20 --solves 5 --track-iterations 1)
   set_tests_properties(cfik_worst_case_track_budget_1 PROPERTIES LABELS "bench-smoke" TIMEOUT 120)
+endif()
+
+# The paper's scenarios as the normal steps of track: every CFIK arm's track call of every cycle,
+# run again on its own (scenario_report.py counts them under callgrind). Needs the cell (tools).
+if(TARGET cfik_cell)
+  add_executable(cfik_scenario_track scenario_track_main.cpp)
+  target_link_libraries(cfik_scenario_track PRIVATE cfik_cell)
+  cfik_default_warnings(cfik_scenario_track)
+  set_target_properties(cfik_scenario_track PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bench")
 endif()

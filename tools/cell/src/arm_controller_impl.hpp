@@ -20,7 +20,10 @@ class ArmControllerImpl final : public ArmController {
  public:
   using Loop = ControlLoop<Chain, Set, double>;
 
-  explicit ArmControllerImpl(const ControllerConfig& c) : bus_(make_bus(c)), loop_(*bus_, stopwatch_, loop_config(c)) {}
+  explicit ArmControllerImpl(const ControllerConfig& c)
+      : bus_(make_bus(c)), loop_(*bus_, stopwatch_, loop_config(c)), probe_(c.track_probe) {
+    if (probe_) replay_ = std::make_unique<Replay>(loop_config(c).solver);
+  }
 
   void clear_scene() override { scene_.clear(); }
 
@@ -55,6 +58,10 @@ class ArmControllerImpl final : public ArmController {
     target.X_BT.R = X_BT.linear();
     target.X_BT.p = X_BT.translation();
     const auto& rep = loop_.cycle(now_us, target, scene_);
+    if (probe_ && loop_.config().avoidance && rep.bus == hal::Result::ok) {
+      replay_->arm(target, rep, scene_, loop_.dt_s());
+      probe_(*replay_);
+    }
     CycleOutput out;
     out.status = to_string(rep.status);
     out.q_measured.assign(rep.q_measured.data(), rep.q_measured.data() + Chain::kDof);
@@ -78,6 +85,41 @@ class ArmControllerImpl final : public ArmController {
   }
 
  private:
+  using Report = typename Loop::CycleReport;
+  using SceneT = Scene<double, kCellMaxSpheres, 16, 16>;
+
+  // The loop's track call of one cycle, on a solver of its own (the loop's is private to it).
+  class Replay final : public TrackReplay {
+   public:
+    explicit Replay(const SolverParams<double>& params) : solver_(params) {}
+
+    void arm(const Target<double>& target, const Report& rep, const SceneT& scene, double dt_s) {
+      target_ = target;
+      rep_ = &rep;
+      scene_ = &scene;
+      dt_s_ = dt_s;
+    }
+    void run() override { result_ = solver_.track(target_, rep_->q_measured, *scene_, dt_s_, q_cmd_); }
+    bool reproduced() const override {
+      const bool same = result_.status == rep_->solve.status && result_.iterations == rep_->solve.iterations;
+      // On hold / invalid_input the loop sends q_measured, not the solver's command.
+      const bool moved = rep_->status != Status::hold && rep_->status != Status::invalid_input;
+      return same && (!moved || q_cmd_ == rep_->q_command);
+    }
+    const char* status() const override { return to_string(result_.status); }
+    int iterations() const override { return result_.iterations; }
+    int pairs_in_region() const override { return result_.pairs_in_region; }
+
+   private:
+    typename Loop::SolverType solver_;
+    Target<double> target_{};
+    const Report* rep_ = nullptr;
+    const SceneT* scene_ = nullptr;
+    double dt_s_ = 0.0;
+    SolveResult<double> result_{};
+    typename Loop::JointVector q_cmd_ = Loop::JointVector::Zero();
+  };
+
   static std::unique_ptr<hal::JointBus> make_bus(const ControllerConfig& c) {
     hal::BusConfig bc;
     bc.joint_count = static_cast<std::size_t>(Chain::kDof);
@@ -111,7 +153,9 @@ class ArmControllerImpl final : public ArmController {
   std::unique_ptr<hal::JointBus> bus_;
   hal::MonotonicClock stopwatch_;
   Loop loop_;
-  Scene<double, kCellMaxSpheres, 16, 16> scene_;
+  SceneT scene_;
+  TrackProbe probe_;
+  std::unique_ptr<Replay> replay_;
 };
 
 template <class Chain, class Frames>

@@ -49,7 +49,8 @@ double median(std::vector<double> v) {
 }  // namespace
 
 RunResult run_cell(const Scenario& sc, bool avoidance, const std::function<void(double)>& progress,
-                   const BusFactory& bus_factory, const std::function<void(double)>& after_cycle) {
+                   const BusFactory& bus_factory, const std::function<void(double)>& after_cycle,
+                   const std::function<void(const std::string&, TrackReplay&)>& track_probe) {
   RunResult res;
   res.scenario = sc.name;
   res.avoidance = avoidance;
@@ -77,6 +78,10 @@ RunResult run_cell(const Scenario& sc, bool avoidance, const std::function<void(
     if (bus_factory) {
       const ArmSpec* spec = a.spec;
       cc.make_bus = [&bus_factory, spec](const hal::BusConfig& bc) { return bus_factory(*spec, bc); };
+    }
+    if (track_probe) {
+      const std::string name = a.spec->name;
+      cc.track_probe = [&track_probe, name](TrackReplay& r) { track_probe(name, r); };
     }
     a.ctl = a.info->make_controller(a.spec->avoidance_set, cc);
     if (!a.ctl) throw std::runtime_error("no controller for " + a.spec->model + "/" + a.spec->avoidance_set);

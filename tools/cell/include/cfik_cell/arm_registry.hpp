@@ -34,6 +34,27 @@ struct Sphere {
   int link = -1;
 };
 
+/// The CFIK track call of the control cycle that just ran, to be run again on its own: for
+/// counting the instructions of exactly that call over a scenario (bench/worst_case's
+/// cfik_scenario_track). The cell's control loop is left as it is; the re-run uses a second solver
+/// with the loop's parameters and the cycle's inputs (target, measured q, scene, dt).
+class TrackReplay {
+ public:
+  virtual ~TrackReplay() = default;
+  /// The track call again, and nothing else (the region to count).
+  virtual void run() = 0;
+  /// After run(): the same status, iterations and command as the loop's call, bit for bit
+  /// (track is a function of its inputs; a mismatch would make the count not the loop's).
+  virtual bool reproduced() const = 0;
+  /// After run(): its status (cfik::to_string), iterations and pairs inside the neighbour region.
+  virtual const char* status() const = 0;
+  virtual int iterations() const = 0;
+  virtual int pairs_in_region() const = 0;
+};
+
+/// Called after every control cycle of an arm with avoidance on whose bus read was good.
+using TrackProbe = std::function<void(TrackReplay& replay)>;
+
 struct ControllerConfig {
   std::uint32_t period_us = 10000;
   bool avoidance = true;
@@ -44,6 +65,8 @@ struct ControllerConfig {
   /// Makes the arm's joint bus, configured and active; empty = a LoopbackBus (simulated joints).
   /// The CANopen runs (docs/can-bus.md) plug their backend in here.
   std::function<std::unique_ptr<hal::JointBus>(const hal::BusConfig&)> make_bus;
+  /// Empty: no probe (the normal case; nothing extra is built or run).
+  TrackProbe track_probe;
 };
 
 /// What one arm's control cycle did, for the trace.

@@ -75,7 +75,11 @@ using BusFactory = std::function<std::unique_ptr<hal::JointBus>(const ArmSpec& a
 /// `progress` (may be empty) is called about every second of simulated time. With a bus
 /// factory, `after_cycle` (may be empty) is called after every cycle (a real bus needs the
 /// cycle's wall-clock pacing, e.g. SYNC and the drives' reply).
+/// `track_probe` (may be empty) is called after every cycle of every arm with CFIK on (and a good
+/// bus read) with the arm's name and that cycle's track call, to run it again on its own
+/// (arm_registry.hpp, TrackReplay).
 RunResult run_cell(const Scenario& scenario, bool avoidance, const std::function<void(double t_s)>& progress = {},
-                   const BusFactory& bus_factory = {}, const std::function<void(double t_s)>& after_cycle = {});
+                   const BusFactory& bus_factory = {}, const std::function<void(double t_s)>& after_cycle = {},
+                   const std::function<void(const std::string& arm, TrackReplay& replay)>& track_probe = {});
 
 }  // namespace cfik::cell

@@ -1,0 +1,158 @@
+#!/usr/bin/env python3
+"""Instruction counts of every CFIK track call of the paper's scenarios, under callgrind.
+
+For each scenario (default: the three paper_*.yaml of tools/scenarios), runs
+
+    valgrind --tool=callgrind --collect-atstart=no --dump-line=no \
+        --callgrind-out-file=OUT/<scenario>/cg.out \
+        cfik_scenario_track SCENARIO --callgrind --csv OUT/<scenario>/calls.csv [--rate HZ]
+
+(one dump per track call, labelled "<scenario>/<arm>/<cycle>"; each call is the control loop's
+own call run again on its own, and calls.csv says it reproduced the loop's result), then prints
+markdown tables: per scenario and arm, and per arm model over all scenarios, the count, median,
+p99 (nearest rank), max and max/median of Ir per call, and how the calls split by iterations.
+The scenario steps are the "normal scenario steps" of docs/timing.md ("The paper's scenarios").
+
+Standard library only; works with any python3 >= 3.6.
+
+    bench/worst_case/scenario_report.py                  # the three paper scenarios at their 100 Hz
+    bench/worst_case/scenario_report.py --rate 1000      # at the controller's 1 kHz (10x the calls)
+    bench/worst_case/scenario_report.py --track-iterations 2 --out DIR   # at another budget
+    bench/worst_case/scenario_report.py --parse-only     # tables again from the saved dumps
+"""
+
+import argparse
+import csv
+import glob
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from callgrind_report import dump_number, fmt_int, median, nearest_rank, read_dump  # noqa: E402
+
+PAPER = ["paper_a_human", "paper_b_dual_arm", "paper_c_three_arms"]
+
+
+def run_valgrind(exe, scenario_path, out_dir, rate, track_iterations):
+    if shutil.which("valgrind") is None:
+        sys.exit("scenario_report: valgrind not found")
+    for old in glob.glob(os.path.join(out_dir, "cg.out*")):
+        os.remove(old)
+    cmd = ["valgrind", "--tool=callgrind", "--collect-atstart=no", "--dump-line=no",
+           "--callgrind-out-file=" + os.path.join(out_dir, "cg.out"),
+           exe, scenario_path, "--callgrind", "--csv", os.path.join(out_dir, "calls.csv")]
+    if rate:
+        cmd += ["--rate", "{:g}".format(rate)]
+    if track_iterations:
+        cmd += ["--track-iterations", str(track_iterations)]
+    print("$ " + " ".join(cmd), file=sys.stderr)
+    t0 = time.time()
+    with open(os.path.join(out_dir, "valgrind.log"), "w") as log:
+        rc = subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT)
+    print("  {:.0f} s, exit status {} (1 = a call not reproduced, see calls.csv)".format(time.time() - t0, rc),
+          file=sys.stderr)
+    return rc
+
+
+def load(out_dir):
+    """[(scenario, arm, cycle, ir, csv row)] of one scenario's dumps."""
+    calls = {}
+    path = os.path.join(out_dir, "calls.csv")
+    if os.path.exists(path):
+        with open(path) as f:
+            calls = {row["label"]: row for row in csv.DictReader(f)}
+    rows = []
+    for dump in sorted(glob.glob(os.path.join(out_dir, "cg.out.*")), key=dump_number):
+        d = read_dump(dump)
+        if d is None:
+            continue
+        label, ir = d
+        parts = label.split("/")
+        if len(parts) != 3:
+            continue
+        rows.append((parts[0], parts[1], int(parts[2]), ir, calls.get(label, {})))
+    return rows
+
+
+def iterations_class(it):
+    it = int(it)
+    if it <= 2:
+        return "0-2"
+    if it <= 8:
+        return "3-8"
+    return "9-16"
+
+
+def table(title, groups):
+    print("\n" + title + "\n")
+    print("| scenario | arm | calls | median | p99 | max | max/median | max call (iterations, status) "
+          "| calls at 0-2 / 3-8 / 9-16 iterations | median Ir at 0-2 / 3-8 / 9-16 |")
+    print("|---|---|---:|---:|---:|---:|---:|---|---|---|")
+    for key in sorted(groups):
+        v = groups[key]
+        irs = [r[3] for r in v]
+        med = median(irs)
+        top = max(v, key=lambda r: r[3])
+        info = top[4]
+        by = {"0-2": [], "3-8": [], "9-16": []}
+        for r in v:
+            if r[4]:
+                by[iterations_class(r[4]["iterations"])].append(r[3])
+        counts = " / ".join(str(len(by[k])) for k in ("0-2", "3-8", "9-16"))
+        meds = " / ".join(fmt_int(median(by[k])) if by[k] else "-" for k in ("0-2", "3-8", "9-16"))
+        where = "`{}/{}` ({}, {})".format(top[0], top[2], info.get("iterations", "?"), info.get("status", "?"))
+        print("| {} | {} | {} | {} | {} | {} | {:.2f} | {} | {} | {} |".format(
+            key[0], key[1], len(v), fmt_int(med), fmt_int(nearest_rank(irs, 0.99)), fmt_int(top[3]),
+            top[3] / med if med > 0 else float("inf"), where, counts, meds))
+
+
+def main():
+    here = os.path.dirname(os.path.abspath(__file__))
+    root = os.path.dirname(os.path.dirname(here))
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--exe", default=os.path.join(root, "build", "release", "bench", "cfik_scenario_track"))
+    ap.add_argument("--out", default=os.path.join(root, "build", "release", "bench", "callgrind_scenarios"),
+                    help="directory of the dumps, one folder per scenario (cleared before a run)")
+    ap.add_argument("--rate", type=float, default=0.0, help="control rate (Hz); default: the scenario's own")
+    ap.add_argument("--track-iterations", type=int, default=0,
+                    help="SolverParams::track_iterations for every CFIK arm; default: the scenario's own")
+    ap.add_argument("--parse-only", action="store_true", help="do not run valgrind; read --out")
+    ap.add_argument("scenarios", nargs="*", help="scenario names in tools/scenarios or paths (default: the paper's)")
+    a = ap.parse_args()
+    names = a.scenarios or PAPER
+    failed = False
+    all_rows = []
+    for name in names:
+        path = name if name.endswith(".yaml") else os.path.join(root, "tools", "scenarios", name + ".yaml")
+        out_dir = os.path.join(a.out, os.path.splitext(os.path.basename(path))[0])
+        os.makedirs(out_dir, exist_ok=True)
+        if not a.parse_only:
+            failed = run_valgrind(a.exe, path, out_dir, a.rate, a.track_iterations) != 0 or failed
+        rows = load(out_dir)
+        if not rows:
+            sys.exit("scenario_report: no labelled dumps in " + out_dir)
+        not_reproduced = sum(1 for r in rows if r[4] and r[4].get("reproduced") != "1")
+        if not_reproduced:
+            print("scenario_report: {} calls of {} did not reproduce the loop's call".format(not_reproduced, name),
+                  file=sys.stderr)
+            failed = True
+        all_rows += rows
+    rate = {r[4].get("rate_hz") for r in all_rows if r[4]}
+    print("Instructions (Ir) per CFIK track call, callgrind, {} calls; control rate {} Hz.".format(
+        len(all_rows), ", ".join(sorted(rate))))
+    per_arm = {}
+    for r in all_rows:
+        per_arm.setdefault((r[0], r[1]), []).append(r)
+    table("Per scenario and arm:", per_arm)
+    pooled = {}
+    for r in all_rows:
+        pooled.setdefault(("all", r[1]), []).append(r)
+    table("Per arm over all the scenarios given:", pooled)
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,122 @@
+// cfik_scenario_track: runs a scenario (tools/scenarios/*.yaml) in the simulated cell and runs
+// every CFIK arm's track call of every control cycle a second time on its own, so that the
+// instructions of exactly those calls can be counted: the paper's scenarios as the "normal
+// scenario steps" of docs/timing.md.
+//
+//   cfik_scenario_track SCENARIO.yaml [--rate HZ] [--track-iterations N] [--callgrind] [--csv FILE]
+//
+// --callgrind: each re-run call, and nothing else, is a callgrind dump labelled
+// "<scenario>/<arm>/<cycle>" (bench/worst_case/scenario_report.py runs valgrind and reads them),
+// the same toggles as cfik_worst_case. The re-run is on a second solver with the loop's
+// parameters and the cycle's inputs; the CSV's `reproduced` column says that it gave the loop's
+// status, iterations and command bit for bit.
+// Exit status: 0 ok, 1 some re-run did not reproduce the loop's call, 2 bad arguments or
+// scenario file.
+#if defined(__has_include)
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h>
+#define CFIK_HAVE_CALLGRIND 1
+#endif
+#endif
+#ifndef CFIK_HAVE_CALLGRIND
+#define CALLGRIND_ZERO_STATS
+#define CALLGRIND_TOGGLE_COLLECT
+#define CALLGRIND_DUMP_STATS_AT(label) ((void)(label))
+#endif
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <string>
+
+#include "cfik_cell/cell.hpp"
+#include "cfik_cell/scenario.hpp"
+
+namespace {
+
+int usage() {
+  std::fprintf(stderr,
+               "usage: cfik_scenario_track SCENARIO.yaml [--rate HZ] [--track-iterations N] [--callgrind] "
+               "[--csv FILE]\n");
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const char* path = nullptr;
+  const char* csv_path = nullptr;
+  bool callgrind = false;
+  double rate_hz = 0.0;
+  int track_iterations = 0;
+  for (int i = 1; i < argc; ++i) {
+    const char* a = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (!std::strcmp(a, "--callgrind")) {
+      callgrind = true;
+    } else if (!std::strcmp(a, "--csv") && has_value) {
+      csv_path = argv[++i];
+    } else if (!std::strcmp(a, "--rate") && has_value) {
+      rate_hz = std::atof(argv[++i]);
+      if (!(rate_hz > 0.0)) return usage();
+    } else if (!std::strcmp(a, "--track-iterations") && has_value) {
+      track_iterations = std::atoi(argv[++i]);
+      if (track_iterations < 1) return usage();
+    } else if (a[0] != '-' && !path) {
+      path = a;
+    } else {
+      return usage();
+    }
+  }
+  if (!path) return usage();
+#ifndef CFIK_HAVE_CALLGRIND
+  if (callgrind) std::fprintf(stderr, "cfik_scenario_track: built without valgrind/callgrind.h; --callgrind dumps nothing\n");
+#endif
+  std::string error;
+  auto scenario = cfik::cell::load_scenario(path, error);
+  if (!scenario) {
+    std::fprintf(stderr, "cfik_scenario_track: %s\n", error.c_str());
+    return 2;
+  }
+  if (rate_hz > 0.0) scenario->rate_hz = rate_hz;
+  if (track_iterations > 0) scenario->track_iterations = track_iterations;
+  std::FILE* csv = nullptr;
+  if (csv_path) {
+    csv = !std::strcmp(csv_path, "-") ? stdout : std::fopen(csv_path, "w");
+    if (!csv) {
+      std::perror(csv_path);
+      return 2;
+    }
+    std::fprintf(csv, "label,scenario,rate_hz,arm,cycle,status,iterations,pairs_in_region,reproduced\n");
+  }
+  std::map<std::string, int> cycle_of;  // per arm
+  int calls = 0, mismatches = 0;
+  char label[256];
+  const auto probe = [&](const std::string& arm, cfik::cell::TrackReplay& replay) {
+    const int cycle = cycle_of[arm]++;
+    std::snprintf(label, sizeof label, "%s/%s/%05d", scenario->name.c_str(), arm.c_str(), cycle);
+    if (callgrind) {
+      CALLGRIND_ZERO_STATS;
+      CALLGRIND_TOGGLE_COLLECT;
+      replay.run();
+      CALLGRIND_TOGGLE_COLLECT;
+      CALLGRIND_DUMP_STATS_AT(label);
+    } else {
+      replay.run();
+    }
+    const bool same = replay.reproduced();
+    ++calls;
+    mismatches += !same;
+    if (!same) std::fprintf(stderr, "NOT REPRODUCED %s\n", label);
+    if (csv) {
+      std::fprintf(csv, "%s,%s,%g,%s,%d,%s,%d,%d,%d\n", label, scenario->name.c_str(), scenario->rate_hz, arm.c_str(),
+                   cycle, replay.status(), replay.iterations(), replay.pairs_in_region(), same ? 1 : 0);
+    }
+  };
+  const cfik::cell::RunResult run = cfik::cell::run_cell(*scenario, true, {}, {}, {}, probe);
+  if (csv && csv != stdout) std::fclose(csv);
+  std::fprintf(stderr, "cfik_scenario_track: %s at %g Hz: %d track calls, %d not reproduced, %d collisions\n",
+               scenario->name.c_str(), scenario->rate_hz, calls, mismatches, run.collisions);
+  return mismatches ? 1 : 0;
+}
