@@ -7,7 +7,11 @@ For each budget N (SolverParams::track_iterations, default 8; a call runs at mos
    --track-iterations N --filter /track/` (callgrind_report.py does the running and reading) and
    prints, per arm, the median of the normal steps, max / median over corpus + normal steps (the
    issue's figure), and the most expensive call with and without the full-capacity scene;
-2. outcome (unless --runs 0): runs cfik_sweep on the three paper scenarios with
+2. cost over the paper scenarios' own steps (unless --no-scenario-steps): runs each scenario once,
+   at its own rate, with every CFIK track call counted (scenario_report.py: cfik_scenario_track
+   under callgrind, `--track-iterations N`) and prints per scenario and arm the median, max,
+   max / median and the share of calls that spend the whole budget (2 N iterations);
+3. outcome (unless --runs 0): runs cfik_sweep on the three paper scenarios with
    `track_iterations: N` added to their `solver:` overrides (copies in --out; the originals are
    not touched) and prints runs with a collision, minimum clearance, hold cycles and the
    end-effector error of each sweep.
@@ -16,7 +20,7 @@ Instruction counts are deterministic for a given binary; the sweeps are determin
 given seed. Standard library only; works with any python3 >= 3.6.
 
     bench/worst_case/track_budget.py                      # budgets 1 2 4 8, 40 runs per sweep
-    bench/worst_case/track_budget.py --budgets 2 8 --runs 0
+    bench/worst_case/track_budget.py --budgets 2 8 --runs 0 --no-scenario-steps
 """
 
 import argparse
@@ -29,6 +33,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import callgrind_report as cg  # noqa: E402  (beside this file)
+import scenario_report as sr  # noqa: E402
 
 SCENARIOS = ["paper_a_human", "paper_b_dual_arm", "paper_c_three_arms"]
 SOLVER_LINE = re.compile(r"^solver:\s*\{(.*)\}\s*$", re.M)
@@ -86,6 +91,8 @@ def main():
     ap.add_argument("--budgets", type=int, nargs="+", default=[1, 2, 4, 8])
     ap.add_argument("--runs", type=int, default=40, help="runs per sweep (0: no sweeps)")
     ap.add_argument("--seed", type=int, default=7)
+    ap.add_argument("--no-scenario-steps", dest="scenario_steps", action="store_false",
+                    help="leave out the callgrind counts of the scenarios' own steps")
     a = ap.parse_args()
     if any(n < 1 for n in a.budgets) or a.runs < 0:
         sys.exit("track_budget: budgets must be >= 1 and runs >= 0")
@@ -107,6 +114,34 @@ def main():
                 n, arm, cg.fmt_int(normal_med), top[0] / all_med, describe(top), describe(small),
                 small[0] / normal_med))
     sys.stdout.flush()
+
+    if a.scenario_steps:
+        steps_exe = os.path.join(a.build, "bench", "cfik_scenario_track")
+        if not os.path.exists(steps_exe):
+            sys.exit("track_budget: %s not built (cmake --build --preset release)" % steps_exe)
+        print("\nTrack calls of the paper scenarios' own steps under callgrind (Ir per call; the scenario's "
+              "rate, one run each).\n")
+        print("| track_iterations | scenario | arm | calls | median | max | max / median | calls at the whole "
+              "budget (2 N iterations) |")
+        print("|---:|---|---|---:|---:|---:|---:|---:|")
+        for n in a.budgets:
+            for name in SCENARIOS:
+                d = os.path.join(a.out, "steps_%s_t%d" % (name, n))
+                os.makedirs(d, exist_ok=True)
+                path = os.path.join(root, "tools", "scenarios", name + ".yaml")
+                if sr.run_valgrind(steps_exe, path, d, 0.0, n) != 0:
+                    sys.exit("track_budget: cfik_scenario_track failed or did not reproduce a call (see %s)" % d)
+                per_arm = {}
+                for r in sr.load(d):
+                    per_arm.setdefault(r[1], []).append(r)
+                for arm, v in sorted(per_arm.items()):
+                    irs = [r[3] for r in v]
+                    med = cg.median(irs)
+                    full = sum(1 for r in v if r[4] and int(r[4]["iterations"]) == 2 * n)
+                    print("| {} | {} | {} | {} | {} | {} | {:.2f} | {:.0f}% |".format(
+                        n, name, arm, len(v), cg.fmt_int(med), cg.fmt_int(max(irs)), max(irs) / med,
+                        100.0 * full / len(v)))
+                sys.stdout.flush()
     if a.runs == 0:
         return
 
