@@ -50,7 +50,7 @@ double median(std::vector<double> v) {
 
 RunResult run_cell(const Scenario& sc, bool avoidance, const std::function<void(double)>& progress,
                    const BusFactory& bus_factory, const std::function<void(double)>& after_cycle,
-                   const std::function<void(const std::string&, TrackReplay&)>& track_probe) {
+                   const CellTrackProbe& track_probe) {
   RunResult res;
   res.scenario = sc.name;
   res.avoidance = avoidance;

@@ -71,6 +71,9 @@ struct RunResult {
 /// keeps the loopback bus for that arm. The bus must come back configured and active.
 using BusFactory = std::function<std::unique_ptr<hal::JointBus>(const ArmSpec& arm, const hal::BusConfig& config)>;
 
+/// A TrackProbe of the whole cell: it also gets the name of the arm whose call it is.
+using CellTrackProbe = std::function<void(const std::string& arm, TrackReplay& replay)>;
+
 /// Runs the whole scenario. `avoidance = false` turns CFIK off for every arm (plain IK).
 /// `progress` (may be empty) is called about every second of simulated time. With a bus
 /// factory, `after_cycle` (may be empty) is called after every cycle (a real bus needs the
@@ -80,6 +83,6 @@ using BusFactory = std::function<std::unique_ptr<hal::JointBus>(const ArmSpec& a
 /// (arm_registry.hpp, TrackReplay).
 RunResult run_cell(const Scenario& scenario, bool avoidance, const std::function<void(double t_s)>& progress = {},
                    const BusFactory& bus_factory = {}, const std::function<void(double t_s)>& after_cycle = {},
-                   const std::function<void(const std::string& arm, TrackReplay& replay)>& track_probe = {});
+                   const CellTrackProbe& track_probe = {});
 
 }  // namespace cfik::cell
