@@ -91,7 +91,10 @@ def fmt_int(x):
     return "{:,}".format(int(round(x)))
 
 
-def run_valgrind(exe, out_dir, extra):
+def run_valgrind(exe, out_dir, extra, failure="a contract violation"):
+    """valgrind (callgrind, collection off outside the counted regions) on `exe --callgrind --csv
+    DIR/calls.csv EXTRA`, old dumps in DIR removed first. Returns exe's exit status; `failure`
+    says what its status 1 means, for the message."""
     if shutil.which("valgrind") is None:
         sys.exit("callgrind_report: valgrind not found")
     for old in glob.glob(os.path.join(out_dir, "cg.out*")):
@@ -103,8 +106,8 @@ def run_valgrind(exe, out_dir, extra):
     t0 = time.time()
     with open(os.path.join(out_dir, "valgrind.log"), "w") as log:
         rc = subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT)
-    print("callgrind run: {:.0f} s, exit status {} (1 = a contract violation, see {})".format(
-        time.time() - t0, rc, os.path.join(out_dir, "calls.csv")), file=sys.stderr)
+    print("callgrind run: {:.0f} s, exit status {} (1 = {}, see {})".format(
+        time.time() - t0, rc, failure, os.path.join(out_dir, "calls.csv")), file=sys.stderr)
     return rc
 
 

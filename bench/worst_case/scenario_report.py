@@ -5,10 +5,12 @@ For each scenario (default: the three paper_*.yaml of tools/scenarios), runs
 
     valgrind --tool=callgrind --collect-atstart=no --dump-line=no \
         --callgrind-out-file=OUT/<scenario>/cg.out \
-        cfik_scenario_track SCENARIO --callgrind --csv OUT/<scenario>/calls.csv [--rate HZ]
+        cfik_scenario_track --callgrind --csv OUT/<scenario>/calls.csv SCENARIO [--rate HZ] \
+        [--track-iterations N]
 
-(one dump per track call, labelled "<scenario>/<arm>/<cycle>"; each call is the control loop's
-own call run again on its own, and calls.csv says it reproduced the loop's result), then prints
+(callgrind_report.run_valgrind; one dump per track call, labelled "<scenario>/<arm>/<cycle>";
+each call is the control loop's own call run again on its own, and calls.csv says it reproduced
+the loop's result), then prints
 markdown tables: per scenario and arm, and per arm model over all scenarios, the count, median,
 p99 (nearest rank), max and max/median of Ir per call, and how the calls split by iterations.
 The scenario steps are the "normal scenario steps" of docs/timing.md ("The paper's scenarios").
@@ -25,36 +27,22 @@ import argparse
 import csv
 import glob
 import os
-import shutil
-import subprocess
 import sys
-import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from callgrind_report import dump_number, fmt_int, median, nearest_rank, read_dump  # noqa: E402
+import callgrind_report as cg  # noqa: E402  (beside this file)
 
 PAPER = ["paper_a_human", "paper_b_dual_arm", "paper_c_three_arms"]
 
 
 def run_valgrind(exe, scenario_path, out_dir, rate, track_iterations):
-    if shutil.which("valgrind") is None:
-        sys.exit("scenario_report: valgrind not found")
-    for old in glob.glob(os.path.join(out_dir, "cg.out*")):
-        os.remove(old)
-    cmd = ["valgrind", "--tool=callgrind", "--collect-atstart=no", "--dump-line=no",
-           "--callgrind-out-file=" + os.path.join(out_dir, "cg.out"),
-           exe, scenario_path, "--callgrind", "--csv", os.path.join(out_dir, "calls.csv")]
+    """callgrind_report.run_valgrind on cfik_scenario_track for one scenario."""
+    extra = [scenario_path]
     if rate:
-        cmd += ["--rate", "{:g}".format(rate)]
+        extra += ["--rate", "{:g}".format(rate)]
     if track_iterations:
-        cmd += ["--track-iterations", str(track_iterations)]
-    print("$ " + " ".join(cmd), file=sys.stderr)
-    t0 = time.time()
-    with open(os.path.join(out_dir, "valgrind.log"), "w") as log:
-        rc = subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT)
-    print("  {:.0f} s, exit status {} (1 = a call not reproduced, see calls.csv)".format(time.time() - t0, rc),
-          file=sys.stderr)
-    return rc
+        extra += ["--track-iterations", str(track_iterations)]
+    return cg.run_valgrind(exe, out_dir, extra, failure="a call not reproduced")
 
 
 def load(out_dir):
@@ -65,8 +53,8 @@ def load(out_dir):
         with open(path) as f:
             calls = {row["label"]: row for row in csv.DictReader(f)}
     rows = []
-    for dump in sorted(glob.glob(os.path.join(out_dir, "cg.out.*")), key=dump_number):
-        d = read_dump(dump)
+    for dump in sorted(glob.glob(os.path.join(out_dir, "cg.out.*")), key=cg.dump_number):
+        d = cg.read_dump(dump)
         if d is None:
             continue
         label, ir = d
@@ -75,6 +63,9 @@ def load(out_dir):
             continue
         rows.append((parts[0], parts[1], int(parts[2]), ir, calls.get(label, {})))
     return rows
+
+
+CLASSES = ("0-2", "3-8", "9-16")
 
 
 def iterations_class(it):
@@ -94,18 +85,18 @@ def table(title, groups):
     for key in sorted(groups):
         v = groups[key]
         irs = [r[3] for r in v]
-        med = median(irs)
+        med = cg.median(irs)
         top = max(v, key=lambda r: r[3])
         info = top[4]
-        by = {"0-2": [], "3-8": [], "9-16": []}
+        by = {k: [] for k in CLASSES}
         for r in v:
             if r[4]:
                 by[iterations_class(r[4]["iterations"])].append(r[3])
-        counts = " / ".join(str(len(by[k])) for k in ("0-2", "3-8", "9-16"))
-        meds = " / ".join(fmt_int(median(by[k])) if by[k] else "-" for k in ("0-2", "3-8", "9-16"))
+        counts = " / ".join(str(len(by[k])) for k in CLASSES)
+        meds = " / ".join(cg.fmt_int(cg.median(by[k])) if by[k] else "-" for k in CLASSES)
         where = "`{}/{}` ({}, {})".format(top[0], top[2], info.get("iterations", "?"), info.get("status", "?"))
         print("| {} | {} | {} | {} | {} | {} | {:.2f} | {} | {} | {} |".format(
-            key[0], key[1], len(v), fmt_int(med), fmt_int(nearest_rank(irs, 0.99)), fmt_int(top[3]),
+            key[0], key[1], len(v), cg.fmt_int(med), cg.fmt_int(cg.nearest_rank(irs, 0.99)), cg.fmt_int(top[3]),
             top[3] / med if med > 0 else float("inf"), where, counts, meds))
 
 

@@ -6,30 +6,19 @@
 //   cfik_scenario_track SCENARIO.yaml [--rate HZ] [--track-iterations N] [--callgrind] [--csv FILE]
 //
 // --callgrind: each re-run call, and nothing else, is a callgrind dump labelled
-// "<scenario>/<arm>/<cycle>" (bench/worst_case/scenario_report.py runs valgrind and reads them),
-// the same toggles as cfik_worst_case. The re-run is on a second solver with the loop's
-// parameters and the cycle's inputs; the CSV's `reproduced` column says that it gave the loop's
-// status, iterations and command bit for bit.
+// "<scenario>/<arm>/<cycle>" (callgrind_region.hpp; bench/worst_case/scenario_report.py runs
+// valgrind and reads them). The re-run is on a second solver with the loop's parameters and the
+// cycle's inputs; the CSV's `reproduced` column says that it gave the loop's status, iterations
+// and command bit for bit.
 // Exit status: 0 ok, 1 some re-run did not reproduce the loop's call, 2 bad arguments or
 // scenario file.
-#if defined(__has_include)
-#if __has_include(<valgrind/callgrind.h>)
-#include <valgrind/callgrind.h>
-#define CFIK_HAVE_CALLGRIND 1
-#endif
-#endif
-#ifndef CFIK_HAVE_CALLGRIND
-#define CALLGRIND_ZERO_STATS
-#define CALLGRIND_TOGGLE_COLLECT
-#define CALLGRIND_DUMP_STATS_AT(label) ((void)(label))
-#endif
-
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <map>
 #include <string>
 
+#include "callgrind_region.hpp"
 #include "cfik_cell/cell.hpp"
 #include "cfik_cell/scenario.hpp"
 
@@ -70,9 +59,9 @@ int main(int argc, char** argv) {
     }
   }
   if (!path) return usage();
-#ifndef CFIK_HAVE_CALLGRIND
-  if (callgrind) std::fprintf(stderr, "cfik_scenario_track: built without valgrind/callgrind.h; --callgrind dumps nothing\n");
-#endif
+  if (callgrind && !cfik::bench::kHaveCallgrind) {
+    std::fprintf(stderr, "cfik_scenario_track: built without valgrind/callgrind.h; --callgrind dumps nothing\n");
+  }
   std::string error;
   auto scenario = cfik::cell::load_scenario(path, error);
   if (!scenario) {

@@ -8,33 +8,18 @@
 // the corpus's own (8, the default): how the cost of track scales with its iteration budget
 // (docs/timing.md, "The iteration budget of track"). The contract is checked against N.
 // --callgrind: each solver call, and nothing else, is a callgrind dump labelled
-// "<arm>/<entry point>/<case>" (bench/worst_case/callgrind_report.py runs and reads them):
-//   CALLGRIND_ZERO_STATS; CALLGRIND_TOGGLE_COLLECT; call; CALLGRIND_TOGGLE_COLLECT;
-//   CALLGRIND_DUMP_STATS_AT(label)
-// The toggles are needed because the report runs valgrind with --collect-atstart=no (so the
-// corpus building, the scene updates and the CSV output are never counted): with collection off,
-// ZERO / DUMP alone would dump zero instructions. Without valgrind/callgrind.h, or outside
-// valgrind, the macros are no-ops. host_ns is one steady_clock reading around the call:
-// informative only (cfik_bench_worst_case is the host timing), meaningless under valgrind.
+// "<arm>/<entry point>/<case>" (callgrind_region.hpp; bench/worst_case/callgrind_report.py runs
+// and reads them), so the corpus building, the scene updates and the CSV output are never
+// counted. host_ns is one steady_clock reading around the call: informative only
+// (cfik_bench_worst_case is the host timing), meaningless under valgrind.
 // Exit status 1 when any call breaks the contract (the row's `contract` column says how).
-#if defined(__has_include)
-#if __has_include(<valgrind/callgrind.h>)
-#include <valgrind/callgrind.h>
-#define CFIK_HAVE_CALLGRIND 1
-#endif
-#endif
-#ifndef CFIK_HAVE_CALLGRIND
-#define CALLGRIND_ZERO_STATS
-#define CALLGRIND_TOGGLE_COLLECT
-#define CALLGRIND_DUMP_STATS_AT(label) ((void)(label))
-#endif
-
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
 
+#include "callgrind_region.hpp"
 #include "corpus.hpp"
 
 namespace {
@@ -128,9 +113,9 @@ int main(int argc, char** argv) {
   }
   if (opt.size.track_steps < 0 || opt.size.solves < 0) return usage();
   if (opt.arm && std::strcmp(opt.arm, Iiwa7::kLabel) && std::strcmp(opt.arm, BaxterRight::kLabel)) return usage();
-#ifndef CFIK_HAVE_CALLGRIND
-  if (opt.callgrind) std::fprintf(stderr, "cfik_worst_case: built without valgrind/callgrind.h; --callgrind dumps nothing\n");
-#endif
+  if (opt.callgrind && !cfik::bench::kHaveCallgrind) {
+    std::fprintf(stderr, "cfik_worst_case: built without valgrind/callgrind.h; --callgrind dumps nothing\n");
+  }
   std::FILE* csv = nullptr;
   if (opt.csv) {
     csv = !std::strcmp(opt.csv, "-") ? stdout : std::fopen(opt.csv, "w");

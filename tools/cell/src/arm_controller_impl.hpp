@@ -59,7 +59,7 @@ class ArmControllerImpl final : public ArmController {
     target.X_BT.p = X_BT.translation();
     const auto& rep = loop_.cycle(now_us, target, scene_);
     if (probe_ && loop_.config().avoidance && rep.bus == hal::Result::ok) {
-      replay_->arm(target, rep, scene_, loop_.dt_s());
+      replay_->load(target, rep, scene_, loop_.dt_s());
       probe_(*replay_);
     }
     CycleOutput out;
@@ -93,7 +93,7 @@ class ArmControllerImpl final : public ArmController {
    public:
     explicit Replay(const SolverParams<double>& params) : solver_(params) {}
 
-    void arm(const Target<double>& target, const Report& rep, const SceneT& scene, double dt_s) {
+    void load(const Target<double>& target, const Report& rep, const SceneT& scene, double dt_s) {
       target_ = target;
       rep_ = &rep;
       scene_ = &scene;
