@@ -174,7 +174,7 @@ template <class R>
 std::string contract_violation(const Entry<R>& e, const SolveResult<double>& r, const typename R::Q& q_out) {
   const SolverParams<double>& p = e.params;
   if (e.entry == EntryPoint::solve && r.iterations > p.max_iterations * (1 + p.max_restarts)) return "solve iterations over budget";
-  if (e.entry == EntryPoint::track && r.iterations > 2 * p.track_iterations) return "track iterations over budget";
+  if (e.entry == EntryPoint::track && r.iterations > p.track_iterations + p.track_fallback_iterations) return "track iterations over budget";
   if (r.restarts > p.max_restarts) return "restarts over budget";
   for (int j = 0; j < R::kDof; ++j) {
     const auto u = static_cast<std::size_t>(j);

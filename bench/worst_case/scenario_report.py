@@ -6,7 +6,7 @@ For each scenario (default: the three paper_*.yaml of tools/scenarios), runs
     valgrind --tool=callgrind --collect-atstart=no --dump-line=no \
         --callgrind-out-file=OUT/<scenario>/cg.out \
         cfik_scenario_track --callgrind --csv OUT/<scenario>/calls.csv SCENARIO [--rate HZ] \
-        [--track-iterations N]
+        [--track-iterations N] [--fallback-iterations M]
 
 (callgrind_report.run_valgrind; one dump per track call, labelled "<scenario>/<arm>/<cycle>";
 each call is the control loop's own call run again on its own, and calls.csv says it reproduced
@@ -35,13 +35,15 @@ import callgrind_report as cg  # noqa: E402  (beside this file)
 PAPER = ["paper_a_human", "paper_b_dual_arm", "paper_c_three_arms"]
 
 
-def run_valgrind(exe, scenario_path, out_dir, rate, track_iterations):
+def run_valgrind(exe, scenario_path, out_dir, rate, track_iterations, fallback_iterations):
     """callgrind_report.run_valgrind on cfik_scenario_track for one scenario."""
     extra = [scenario_path]
     if rate:
         extra += ["--rate", "{:g}".format(rate)]
     if track_iterations:
         extra += ["--track-iterations", str(track_iterations)]
+    if fallback_iterations >= 0:
+        extra += ["--fallback-iterations", str(fallback_iterations)]
     return cg.run_valgrind(exe, out_dir, extra, failure="a call not reproduced")
 
 
@@ -109,7 +111,9 @@ def main():
                     help="directory of the dumps, one folder per scenario (cleared before a run)")
     ap.add_argument("--rate", type=float, default=0.0, help="control rate (Hz); default: the scenario's own")
     ap.add_argument("--track-iterations", type=int, default=0,
-                    help="SolverParams::track_iterations for every CFIK arm; default: the scenario's own")
+                    help="the budget of both track passes of every CFIK arm; default: the scenario's own")
+    ap.add_argument("--fallback-iterations", type=int, default=-1,
+                    help="then the second pass's budget alone (SolverParams::track_fallback_iterations)")
     ap.add_argument("--parse-only", action="store_true", help="do not run valgrind; read --out")
     ap.add_argument("scenarios", nargs="*", help="scenario names in tools/scenarios or paths (default: the paper's)")
     a = ap.parse_args()
@@ -121,7 +125,7 @@ def main():
         out_dir = os.path.join(a.out, os.path.splitext(os.path.basename(path))[0])
         os.makedirs(out_dir, exist_ok=True)
         if not a.parse_only:
-            failed = run_valgrind(a.exe, path, out_dir, a.rate, a.track_iterations) != 0 or failed
+            failed = run_valgrind(a.exe, path, out_dir, a.rate, a.track_iterations, a.fallback_iterations) != 0 or failed
         rows = load(out_dir)
         if not rows:
             sys.exit("scenario_report: no labelled dumps in " + out_dir)

@@ -3,8 +3,11 @@
 // instructions of exactly those calls can be counted: the paper's scenarios as the "normal
 // scenario steps" of docs/timing.md.
 //
-//   cfik_scenario_track SCENARIO.yaml [--rate HZ] [--track-iterations N] [--callgrind] [--csv FILE]
+//   cfik_scenario_track SCENARIO.yaml [--rate HZ] [--track-iterations N] [--fallback-iterations M]
+//                       [--callgrind] [--csv FILE]
 //
+// --track-iterations N sets both passes' budgets of every CFIK arm (the scenario's
+// `track_iterations`), --fallback-iterations M then the second pass's alone.
 // --callgrind: each re-run call, and nothing else, is a callgrind dump labelled
 // "<scenario>/<arm>/<cycle>" (callgrind_region.hpp; bench/worst_case/scenario_report.py runs
 // valgrind and reads them). The re-run is on a second solver with the loop's parameters and the
@@ -26,8 +29,8 @@ namespace {
 
 int usage() {
   std::fprintf(stderr,
-               "usage: cfik_scenario_track SCENARIO.yaml [--rate HZ] [--track-iterations N] [--callgrind] "
-               "[--csv FILE]\n");
+               "usage: cfik_scenario_track SCENARIO.yaml [--rate HZ] [--track-iterations N] "
+               "[--fallback-iterations M] [--callgrind] [--csv FILE]\n");
   return 2;
 }
 
@@ -39,6 +42,7 @@ int main(int argc, char** argv) {
   bool callgrind = false;
   double rate_hz = 0.0;
   int track_iterations = 0;
+  int fallback_iterations = -1;
   for (int i = 1; i < argc; ++i) {
     const char* a = argv[i];
     const bool has_value = i + 1 < argc;
@@ -52,6 +56,9 @@ int main(int argc, char** argv) {
     } else if (!std::strcmp(a, "--track-iterations") && has_value) {
       track_iterations = std::atoi(argv[++i]);
       if (track_iterations < 1) return usage();
+    } else if (!std::strcmp(a, "--fallback-iterations") && has_value) {
+      fallback_iterations = std::atoi(argv[++i]);
+      if (fallback_iterations < 0) return usage();
     } else if (a[0] != '-' && !path) {
       path = a;
     } else {
@@ -70,6 +77,7 @@ int main(int argc, char** argv) {
   }
   if (rate_hz > 0.0) scenario->rate_hz = rate_hz;
   if (track_iterations > 0) scenario->track_iterations = track_iterations;
+  if (fallback_iterations >= 0) scenario->track_fallback_iterations = fallback_iterations;
   std::FILE* csv = nullptr;
   if (csv_path) {
     csv = !std::strcmp(csv_path, "-") ? stdout : std::fopen(csv_path, "w");

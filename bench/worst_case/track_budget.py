@@ -129,7 +129,7 @@ def main():
                 d = os.path.join(a.out, "steps_%s_t%d" % (name, n))
                 os.makedirs(d, exist_ok=True)
                 path = os.path.join(root, "tools", "scenarios", name + ".yaml")
-                if sr.run_valgrind(steps_exe, path, d, 0.0, n) != 0:
+                if sr.run_valgrind(steps_exe, path, d, 0.0, n, -1) != 0:
                     sys.exit("track_budget: cfik_scenario_track failed or did not reproduce a call (see %s)" % d)
                 per_arm = {}
                 for r in sr.load(d):

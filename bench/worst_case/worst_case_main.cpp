@@ -3,10 +3,13 @@
 //
 //   cfik_worst_case [--callgrind] [--csv FILE] [--arm iiwa7|baxter_right] [--track-steps N]
 //                   [--solves N] [--filter SUBSTRING] [--track-iterations N]
+//                   [--fallback-iterations M]
 //
-// --track-iterations N: every track call runs with SolverParams::track_iterations = N instead of
-// the corpus's own (8, the default): how the cost of track scales with its iteration budget
-// (docs/timing.md, "The iteration budget of track"). The contract is checked against N.
+// --track-iterations N: every track call runs with SolverParams::track_iterations and
+// track_fallback_iterations = N (both passes) instead of the corpus's own (8 and 8, the
+// defaults): how the cost of track scales with its iteration budget (docs/timing.md, "The
+// iteration budget of track"). --fallback-iterations M then sets the second pass's alone. The
+// contract is checked against the budgets the call ran with.
 // --callgrind: each solver call, and nothing else, is a callgrind dump labelled
 // "<arm>/<entry point>/<case>" (callgrind_region.hpp; bench/worst_case/callgrind_report.py runs
 // and reads them), so the corpus building, the scene updates and the CSV output are never
@@ -33,14 +36,16 @@ struct Options {
   const char* csv = nullptr;
   const char* arm = nullptr;  // null: both
   const char* filter = nullptr;
-  int track_iterations = 0;  // > 0: overrides every track entry's SolverParams::track_iterations
+  int track_iterations = 0;      // > 0: overrides every track entry's budget of both passes
+  int fallback_iterations = -1;  // >= 0: then overrides the second pass's
   CorpusSize size{};
 };
 
 int usage() {
   std::fprintf(stderr,
                "usage: cfik_worst_case [--callgrind] [--csv FILE] [--arm iiwa7|baxter_right] "
-               "[--track-steps N] [--solves N] [--filter SUBSTRING] [--track-iterations N]\n");
+               "[--track-steps N] [--solves N] [--filter SUBSTRING] [--track-iterations N] "
+               "[--fallback-iterations M]\n");
   return 2;
 }
 
@@ -52,7 +57,13 @@ int run_arm(const Options& opt, std::FILE* csv, int& calls) {
   typename R::Q q_out;
   int violations = 0;
   for (Entry<R> e : corpus.entries) {
-    if (opt.track_iterations > 0 && e.entry == EntryPoint::track) e.params.track_iterations = opt.track_iterations;
+    if (opt.track_iterations > 0 && e.entry == EntryPoint::track) {
+      e.params.track_iterations = opt.track_iterations;
+      e.params.track_fallback_iterations = opt.track_iterations;
+    }
+    if (opt.fallback_iterations >= 0 && e.entry == EntryPoint::track) {
+      e.params.track_fallback_iterations = opt.fallback_iterations;
+    }
     const std::string label = corpus.arm + "/" + to_string(e.entry) + "/" + e.name;
     if (opt.filter && label.find(opt.filter) == std::string::npos) continue;
     prepare<R>(solver, e, scene);
@@ -105,6 +116,9 @@ int main(int argc, char** argv) {
     } else if (!std::strcmp(a, "--track-iterations") && has_value) {
       opt.track_iterations = std::atoi(argv[++i]);
       if (opt.track_iterations < 1) return usage();
+    } else if (!std::strcmp(a, "--fallback-iterations") && has_value) {
+      opt.fallback_iterations = std::atoi(argv[++i]);
+      if (opt.fallback_iterations < 0) return usage();
     } else if (!std::strcmp(a, "--solves") && has_value) {
       opt.size.solves = std::atoi(argv[++i]);
     } else {

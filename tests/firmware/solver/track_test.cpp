@@ -183,6 +183,74 @@ bool path_meets_a_fixed_sphere(const Q& q, const C& c0, const Eigen::Vector3d& p
   return false;
 }
 
+// Near an obstacle (a pair within the avoidance band) one iteration's end-effector task step is
+// scaled to track_task_fraction of vmax dt; away from obstacles it is not. One iteration, no
+// second pass, a far target: the free step takes some joint the whole vmax dt. A still sphere
+// then sits 1 cm behind the tip sphere, against its motion (psi = -gap / tau, inside the band):
+// the step keeps its direction, the row is met (the tip moves away), and the largest joint
+// fraction is track_task_fraction. The same sphere 0.5 m away changes nothing.
+TYPED_TEST(Track, NearAnObstacleTheTaskStepIsShort) {
+  using Arm = TypeParam;
+  using S = typename Arm::S;
+  using Chain = typename Arm::Chain;
+  using Spheres = typename Arm::Spheres;
+  using Sv = cfik::Solver<Chain, Spheres, S>;
+  using Q = typename Sv::JointVector;
+  cfik::SolverParams<S> p;
+  p.track_iterations = 1;
+  p.track_fallback_iterations = 0;
+  Sv solver(p);
+  const double dt = 0.01;
+  const double tol = sizeof(S) == 8 ? 1e-9 : 2e-4;
+  const auto fraction_of_box = [&](const Q& q, const Q& q_cmd) {
+    double f = 0.0;
+    for (int j = 0; j < Chain::kDof; ++j) {
+      const double cap = Chain::kVMax[static_cast<std::size_t>(j)] * static_cast<double>(static_cast<S>(dt));
+      f = std::max(f, std::abs(static_cast<double>(q_cmd[j]) - static_cast<double>(q[j])) / cap);
+    }
+    return f;
+  };
+  cfik::Rng rng(5);
+  int checked = 0;
+  for (int t = 0; t < 40 && checked < 5; ++t) {
+    const Q q = random_q<Arm>(rng, 0.2);
+    const auto target = target_of<Arm>(random_q<Arm>(rng, 0.2));
+    Q q_free;
+    ASSERT_EQ(solver.track(target, q, static_cast<S>(dt), q_free).status, cfik::Status::off_target);
+    if (fraction_of_box(q, q_free) < 0.999) continue;  // the step must be longer than the fraction
+    const int m = Spheres::kSpheres - 1;
+    const Eigen::Vector3d c0 = centres_of<Arm>(q).col(m);
+    const Eigen::Vector3d d = centres_of<Arm>(q_free).col(m) - c0;
+    if (d.norm() < 1e-4) continue;
+    const double r_A = 0.02, r_m = Spheres::kRadius[static_cast<std::size_t>(m)];
+    // Only the tip sphere near it: the others (iiwa7's overlap the tip's) at least 5 mm away.
+    const Eigen::Vector3d p_near = c0 - d.normalized() * (r_m + r_A + 0.01);
+    const auto c_all = centres_of<Arm>(q);
+    bool others_clear = true;
+    for (int k = 0; k < m; ++k) {
+      others_clear = others_clear && (c_all.col(k) - p_near).norm() - Spheres::kRadius[static_cast<std::size_t>(k)] - r_A > 0.005;
+    }
+    if (!others_clear) continue;
+    for (const double gap : {0.01, 0.5}) {
+      cfik::Scene<S> scene;
+      cfik::SphereObstacle<S> o;
+      o.p_B = (c0 - d.normalized() * (r_m + r_A + gap)).cast<S>();
+      o.radius_m = static_cast<S>(r_A);
+      ASSERT_EQ(scene.add_sphere(o), cfik::AddResult::ok);
+      Q q_cmd;
+      const auto r = solver.track(target, q, scene, static_cast<S>(dt), q_cmd);
+      ASSERT_EQ(r.status, cfik::Status::off_target) << "gap " << gap;
+      const Eigen::Matrix<double, Chain::kDof, 1> dq = (q_cmd - q).template cast<double>();
+      const Eigen::Matrix<double, Chain::kDof, 1> dq_free = (q_free - q).template cast<double>();
+      EXPECT_GT(dq.normalized().dot(dq_free.normalized()), 1.0 - tol) << "gap " << gap << ": the direction is the task's";
+      const double expected = gap < 0.1 ? static_cast<double>(p.track_task_fraction) : fraction_of_box(q, q_free);
+      EXPECT_NEAR(fraction_of_box(q, q_cmd), expected, tol) << "gap " << gap;
+    }
+    ++checked;
+  }
+  EXPECT_EQ(checked, 5) << "too few set-ups with a step that fills the box";
+}
+
 TYPED_TEST(Track, ObstacleDrivingStraightAtTheArm) {
   // An obstacle aimed at the sphere second from the tip, 0.9 m away at 0.3 m/s, until it reaches
   // where that sphere started. Every step: converged / off_target leave no overlap at the end of

@@ -3,7 +3,7 @@
 // within its fixed iteration budget and returns a safe output. Never a wall-clock assertion:
 // the timing evidence is docs/timing.md (callgrind instruction counts), this is the bound.
 //   solve: iterations <= max_iterations (1 + max_restarts), restarts <= max_restarts
-//   track: iterations <= 2 * track_iterations (two passes), |q_cmd - q_now| <= vmax dt
+//   track: iterations <= track_iterations + track_fallback_iterations (two passes), |q_cmd - q_now| <= vmax dt
 //   both:  output finite and inside the position limits; invalid inputs (NaN / Inf in the
 //          target, in q, in an obstacle; bad dt; q past a limit) return invalid_input with the
 //          input made safe (every finite in-limit joint unchanged: q_cmd == q_now for track)
@@ -88,7 +88,7 @@ TYPED_TEST(WorstCase, EveryCallStaysWithinItsIterationBudget) {
     if (e.entry == wc::EntryPoint::solve) {
       EXPECT_LE(r.iterations, p.max_iterations * (1 + p.max_restarts)) << Run<R>::label(e);
     } else {
-      EXPECT_LE(r.iterations, 2 * p.track_iterations) << Run<R>::label(e) << " (status " << cfik::to_string(r.status) << ")";
+      EXPECT_LE(r.iterations, p.track_iterations + p.track_fallback_iterations) << Run<R>::label(e) << " (status " << cfik::to_string(r.status) << ")";
       EXPECT_EQ(r.restarts, 0) << Run<R>::label(e);
     }
     EXPECT_GE(r.iterations, 0) << Run<R>::label(e);

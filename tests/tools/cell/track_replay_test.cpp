@@ -46,7 +46,8 @@ TEST(TrackReplay, ReRunsEveryCfikCallExactlyAndLeavesTheRunUnchanged) {
   const cfik::cell::RunResult without = cfik::cell::run_cell(sc, true);
 
   ASSERT_LE(sc.track_iterations, 0) << "the scenario keeps the default budget";
-  const int budget = 2 * cfik::SolverParams<double>{}.track_iterations;  // both passes
+  const cfik::SolverParams<double> defaults;
+  const int budget = defaults.track_iterations + defaults.track_fallback_iterations;  // both passes
   int full_budget = 0;
   for (std::size_t a = 0; a < sc.arms.size(); ++a) {
     const std::string& name = sc.arms[a].name;

@@ -146,7 +146,11 @@ class ArmControllerImpl final : public ArmController {
     lc.solver.tau_s = c.tau_s;
     lc.solver.gamma = c.gamma;
     lc.solver.margin_m = c.margin_m;
-    if (c.track_iterations > 0) lc.solver.track_iterations = c.track_iterations;
+    if (c.track_iterations > 0) {
+      lc.solver.track_iterations = c.track_iterations;
+      lc.solver.track_fallback_iterations = c.track_iterations;
+    }
+    if (c.track_fallback_iterations >= 0) lc.solver.track_fallback_iterations = c.track_fallback_iterations;
     return lc;
   }
 

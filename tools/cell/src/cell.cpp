@@ -74,6 +74,7 @@ RunResult run_cell(const Scenario& sc, bool avoidance, const std::function<void(
     cc.gamma = sc.gamma;
     cc.margin_m = sc.margin_m;
     cc.track_iterations = sc.track_iterations;
+    cc.track_fallback_iterations = sc.track_fallback_iterations;
     cc.start_q = a.spec->start_q;
     if (bus_factory) {
       const ArmSpec* spec = a.spec;

@@ -205,6 +205,7 @@ Scenario scenario(const YAML::Node& root) {
     s.gamma = number_or(p, "gamma", s.gamma, "solver");
     s.margin_m = number_or(p, "margin_m", s.margin_m, "solver");
     s.track_iterations = static_cast<int>(number_or(p, "track_iterations", -1, "solver"));
+    s.track_fallback_iterations = static_cast<int>(number_or(p, "track_fallback_iterations", -1, "solver"));
     if (!(s.tau_s > 0)) fail(p["tau_s"], "solver.tau_s", "must be > 0");
   }
   if (YAML::Node sw = root["sweep"]) s.sweep = sweep_spec(sw);

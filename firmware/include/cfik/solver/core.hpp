@@ -120,6 +120,39 @@ class Core {
 
   using Mask = std::array<bool, static_cast<std::size_t>(kDof)>;
 
+  /// What evaluate() leaves for compute_step and the safety checks. track saves it once at
+  /// q_now, so that its second pass starts there without evaluating every pair again (the
+  /// constraint evaluation is most of an iteration's cost).
+  struct EvalState {
+    typename Chain::template Frames<S> frames{};
+    Eigen::Matrix<S, 6, 1> e = Eigen::Matrix<S, 6, 1>::Zero();
+    std::array<S, kMaxPointTasks> task_err{};
+    Centres centres = Centres::Zero();
+    ConstraintEval<S, kM> ce{};
+  };
+  void save(EvalState& st) const noexcept {
+    st.frames = frames_;
+    st.e = e_;
+    st.task_err = task_err_;
+    st.centres = centres_;
+    st.ce = ce_;
+  }
+  void restore(const EvalState& st) noexcept {
+    frames_ = st.frames;
+    e_ = st.e;
+    task_err_ = st.task_err;
+    centres_ = st.centres;
+    ce_ = st.ce;
+  }
+
+  /// track: every later compute_step scales its end-effector task step to |dq_j| <= fraction *
+  /// cap_j before the avoidance rows are stacked on it (cap: vmax dt, owned by the caller and
+  /// alive while it is set). nullptr (solve): the task step is not limited here.
+  void limit_task_step(const JointVector* cap, S fraction) noexcept {
+    task_cap_ = cap;
+    task_fraction_ = fraction;
+  }
+
   /// The step from the configuration of the last evaluate() into dq(). `avoid`: build the
   /// avoidance rows (some pair has psi > -band). `locked` / `dq_fixed` (optional): joints held at
   /// a bound, moved by exactly dq_fixed; the other joints take over every task (an active set on
@@ -157,10 +190,28 @@ class Core {
     bool need_null = avoid || n_tasks_ > 0;
     bool ok;
     bool have_task_step = false;
+    if (task_cap_ != nullptr && ev.banded > 0) {
+      // Short task steps (track) near an obstacle: the step is linear in the residual, so
+      // scaling both keeps the later stacking consistent, and the rows below see the step that
+      // will be taken. Away from obstacles the full step (and the box) lets the arm use its
+      // whole speed.
+      if (!task_step(pose, lambda2, true)) return false;
+      have_task_step = true;
+      S scale = S(1);
+      for (int j = 0; j < kDof; ++j) {
+        const S a = std::abs(dq_[j]);
+        const S lim = task_fraction_ * (*task_cap_)[j];
+        if (a * scale > lim) scale = lim / a;
+      }
+      if (scale < S(1)) {
+        dq_ *= scale;
+        r_e_ *= scale;
+      }
+    }
     if (avoid) {
       // The rows are inequalities (d psi_m <= b_m): those the plain task step already meets are
       // dropped (an active set), so that avoidance only acts where the task would violate it.
-      if (!task_step(pose, lambda2, true)) return false;
+      if (!have_task_step && !task_step(pose, lambda2, true)) return false;
       have_task_step = true;
       int kept = 0;
       for (int k = 0; k < kRows; ++k) {
@@ -214,6 +265,8 @@ class Core {
   JointVector& dq() noexcept { return dq_; }
   const Centres& centres() const noexcept { return centres_; }
   Centres& centres0() noexcept { return centres0_; }
+  /// The centres the safety checks read (set back to a saved candidate's without evaluating).
+  Centres& centres() noexcept { return centres_; }
   std::array<S, static_cast<std::size_t>(kM)>& speed_bound() noexcept { return speed_; }
   typename Chain::template Frames<S>& frames() noexcept { return frames_; }
 
@@ -321,6 +374,8 @@ class Core {
     }
   }
 
+  const JointVector* task_cap_ = nullptr;
+  S task_fraction_ = S(1);
   const Target<S>* target_ = nullptr;
   int n_tasks_ = 0;
   std::array<Vec3<S>, kMaxPointTasks> dir_{};

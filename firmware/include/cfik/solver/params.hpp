@@ -35,10 +35,18 @@ struct SolverParams {
   /// stall_window iterations earlier (and the error is not yet small).
   int stall_window = 6;
   S stall_ratio = S(0.5);
-  /// track: iterations per pass (fixed budget). A call makes at most two passes (the null-space
-  /// pass and, when it cannot clear a predicted collision, the avoidance-first pass), so at most
-  /// 2 * track_iterations iterations.
+  /// track: iterations of the first pass, the null-space one (fixed budget, >= 1).
   int track_iterations = 8;
+  /// track: iterations of the second, avoidance-first pass, which runs only when the first
+  /// cannot clear a predicted collision or makes no progress (fixed budget, >= 0; 0: no second
+  /// pass). A call runs at most track_iterations + track_fallback_iterations iterations.
+  int track_fallback_iterations = 8;
+  /// track, near an obstacle (some pair within the avoidance band): each iteration's
+  /// end-effector task step is scaled so that no joint moves more than this fraction of
+  /// vmax dt before the avoidance rows are stacked on it, in (0, 1]. Short task steps keep the
+  /// rows' linearisation of psi true, so an iteration near an obstacle lands collision-free
+  /// instead of being thrown back (docs/solver.md, "Short task steps near obstacles").
+  S track_task_fraction = S(0.25);
   std::uint64_t seed = 1;    ///< seed of the restart generator (re-seeded at every solve call)
   /// solve: the dt that turns configuration changes into sphere velocities,
   /// v_m = (p_m(q) - p_m(q_seed)) / solve_dt_s. 0 (the default) means a static check: the

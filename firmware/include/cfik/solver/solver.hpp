@@ -51,8 +51,8 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
   }
 
   /// One control step of period dt_s from q_now toward `target` (Algorithm 2): at most
-  /// 2 * track_iterations iterations (two passes) inside the box [q_min, q_max] and |q_cmd - q_now| <= vmax dt_s
-  /// (clamped, never wrapped). The final command is checked against holding before it is
+  /// track_iterations + track_fallback_iterations iterations (two passes) inside the box
+  /// [q_min, q_max] and |q_cmd - q_now| <= vmax dt_s (clamped, never wrapped). The final command is checked against holding before it is
   /// returned; statuses: converged, off_target (collision-free, not there yet), evading
   /// (collision predicted even when holding; the step lowers the worst psi), hold
   /// (q_cmd = q_now), invalid_input (q_cmd = q_now made safe).
@@ -96,6 +96,14 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
   using Base::q_min_;
   using Base::rng_;
   using Base::step_cap_;
+  using EvalState = typename Base::Core::EvalState;
+  using Centres = typename Base::Core::Centres;
+
+  // track's workspace: the evaluation at q_now, the centres of the best and of the first pass's
+  // candidate (the safety checks read them).
+  EvalState hold_state_{};
+  Centres cand_centres_ = Centres::Zero();
+  Centres first_centres_ = Centres::Zero();
 
   template <class SceneT>
   SolveResult<S> solve_impl(const Target<S>& target, const JointVector& q_seed, const SceneT* scene,
@@ -110,6 +118,7 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
     const SceneT* sc = obstacles ? scene : nullptr;
     const ConstraintConfig<S> cfg = config(p_.solve_dt_s);
     core_.set_target(target);
+    core_.limit_task_step(nullptr, S(1));
     rng_.reseed(p_.seed);
     JointVector q = q_seed;
     clamp_into_limits(q);
@@ -175,19 +184,20 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
     return r;
   }
 
-  // One tracking pass from q_now inside [lo_, hi_]. Returns the best iterate in cand_ (and its
-  // evaluation, the core's centres are re-evaluated at it): the collision-free one (psi <= 0)
-  // with the smallest task error, else the one with the smallest worst psi. `fresh`: the core
-  // was just evaluated at q_now (ev_now).
+  // One tracking pass of at most `budget` iterations from q_now inside [lo_, hi_]; the core
+  // holds the evaluation at q_now (ev_now). Returns the best iterate in cand_ (its evaluation;
+  // the core's centres are set back to its centres): the collision-free one (psi <= 0) with
+  // the smallest task error, else the one with the smallest worst psi.
   template <class SceneT>
   Eval track_pass(const JointVector& q_now, const SceneT* sc, const ConstraintConfig<S>& cfg, AvoidMode m,
-                  const Eval& ev_now, bool fresh, int& iterations) noexcept {
+                  const Eval& ev_now, int budget, int& iterations) noexcept {
     JointVector q = q_now;
-    Eval ev = fresh ? ev_now : core_.evaluate(q, p_, sc, cfg, false);
+    Eval ev = ev_now;
     cand_ = q;
+    cand_centres_ = core_.centres();
     Eval best = ev;
     bool best_is_last = true;
-    for (int it = 0; it < p_.track_iterations; ++it) {
+    for (int it = 0; it < budget; ++it) {
       if (ev.task_ok && !(ev.psi_max > S(0))) break;
       const bool avoid = sc != nullptr && ev.banded > 0;
       if (!core_.compute_step(p_, ev, avoid, m)) break;
@@ -213,12 +223,13 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
       if (better(ev, best)) {
         best = ev;
         cand_ = q;
+        cand_centres_ = core_.centres();
         best_is_last = true;
       } else {
         best_is_last = false;
       }
     }
-    if (!best_is_last && sc != nullptr) core_.evaluate(cand_, p_, sc, cfg, false);  // centres at cand_
+    if (!best_is_last) core_.centres() = cand_centres_;
     return best;
   }
 
@@ -235,6 +246,7 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
     const SceneT* sc = obstacles ? scene : nullptr;
     const ConstraintConfig<S> cfg = config(dt_s);
     core_.set_target(target);
+    core_.limit_task_step(&step_cap_, p_.track_task_fraction);
     JointVector q0 = q_now;
     clamp_into_limits(q0);
     velocity_box(q_now, dt_s);  // around q_now: the bound is on |q_cmd - q_now| (base.hpp)
@@ -245,7 +257,8 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
     }
     // Holding: v_m = 0 at q_now.
     const Eval ev_hold = core_.evaluate(q0, p_, sc, cfg, false);
-    const Eval ev = track_pass(q0, sc, cfg, mode(), ev_hold, true, r.iterations);
+    if (obstacles) core_.save(hold_state_);
+    const Eval ev = track_pass(q0, sc, cfg, mode(), ev_hold, p_.track_iterations, r.iterations);
     if constexpr (std::is_same_v<SceneT, solver_detail::NoScene>) {
       q_cmd = cand_;
       r.status = ev.task_ok ? Status::converged : Status::off_target;
@@ -263,16 +276,19 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
       // The null space could not clear the collision (unsafe), or clearing it there left no
       // progress on the task: avoidance first (errata, fallback), and keep the better command.
       const bool stalled = !best.task_ok && !(best.V < ev_hold.V);
-      if ((!safe || stalled) && mode() == AvoidMode::nullspace) {
+      if ((!safe || stalled) && mode() == AvoidMode::nullspace && p_.track_fallback_iterations > 0) {
         q_first_ = cand_;
-        const Eval ev2 = track_pass(q0, sc, cfg, AvoidMode::priority, ev_hold, false, r.iterations);
+        first_centres_ = core_.centres();
+        core_.restore(hold_state_);
+        const Eval ev2 =
+            track_pass(q0, sc, cfg, AvoidMode::priority, ev_hold, p_.track_fallback_iterations, r.iterations);
         const bool safe2 = candidate_safe(ev2, *scene, dt_s);
         if ((safe2 && (!safe || ev2.V < best.V)) || (!safe && !safe2 && ev2.psi_max < best.psi_max)) {
           best = ev2;
           safe = safe2;
         } else {
           cand_ = q_first_;
-          if (safe) core_.evaluate(cand_, p_, sc, cfg, false);  // centres back at the first candidate
+          core_.centres() = first_centres_;
         }
       }
       if (safe) {

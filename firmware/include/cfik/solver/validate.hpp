@@ -25,7 +25,9 @@ inline bool params_valid(const SolverParams<S>& p) noexcept {
          p.damping > S(0) && finite(p.damping_error_gain) && p.damping_error_gain >= S(0) &&
          finite(p.max_step_rad) && p.max_step_rad > S(0) && p.max_iterations >= 1 && p.max_restarts >= 0 &&
          p.stall_window >= 1 && p.stall_window <= kMaxStallWindow && finite(p.stall_ratio) &&
-         p.stall_ratio > S(0) && p.track_iterations >= 1 && finite(p.solve_dt_s) && p.solve_dt_s >= S(0) &&
+         p.stall_ratio > S(0) && p.track_iterations >= 1 && p.track_fallback_iterations >= 0 &&
+         finite(p.track_task_fraction) && p.track_task_fraction > S(0) && p.track_task_fraction <= S(1) &&
+         finite(p.solve_dt_s) && p.solve_dt_s >= S(0) &&
          finite(p.psi_clearance) && p.psi_clearance >= S(0);
 }
 

@@ -60,7 +60,8 @@ struct ControllerConfig {
   bool avoidance = true;
   double lag_s = 0.0;
   double tau_s = 2.0, gamma = 0.5, margin_m = 0.0;
-  int track_iterations = -1;
+  int track_iterations = -1;           // > 0: both passes of track
+  int track_fallback_iterations = -1;  // >= 0: then the second pass alone
   std::vector<double> start_q;
   /// Makes the arm's joint bus, configured and active; empty = a LoopbackBus (simulated joints).
   /// The CANopen runs (docs/can-bus.md) plug their backend in here.

@@ -110,7 +110,8 @@ struct Scenario {
   double tau_s = 2.0;
   double gamma = 0.5;
   double margin_m = 0.0;
-  int track_iterations = -1;
+  int track_iterations = -1;           // > 0: both passes of track
+  int track_fallback_iterations = -1;  // >= 0: then the second pass alone
   SweepSpec sweep;
 };
 
