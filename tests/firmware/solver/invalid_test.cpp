@@ -200,6 +200,22 @@ TYPED_TEST(Invalid, BadParameters) {
   p.max_iterations = 0;
   f.solver.set_params(p);
   f.expect_invalid(f.target, f.q, static_cast<const RawScene<S>*>(nullptr), S(0.01), f.q);
+  // track's budgets and its task-step fraction, (0, 1].
+  const S nan = std::numeric_limits<S>::quiet_NaN();
+  for (const S fraction : {S(0), S(-0.25), S(1.5), nan}) {
+    p = cfik::SolverParams<S>{};
+    p.track_task_fraction = fraction;
+    f.solver.set_params(p);
+    f.expect_invalid(f.target, f.q, static_cast<const RawScene<S>*>(nullptr), S(0.01), f.q);
+  }
+  p = cfik::SolverParams<S>{};
+  p.track_fallback_iterations = -1;
+  f.solver.set_params(p);
+  f.expect_invalid(f.target, f.q, static_cast<const RawScene<S>*>(nullptr), S(0.01), f.q);
+  p = cfik::SolverParams<S>{};
+  p.track_iterations = 0;
+  f.solver.set_params(p);
+  f.expect_invalid(f.target, f.q, static_cast<const RawScene<S>*>(nullptr), S(0.01), f.q);
 }
 
 }  // namespace
