@@ -223,7 +223,8 @@ TYPED_TEST(Track, NearAnObstacleTheTaskStepIsShort) {
     const Eigen::Vector3d d = centres_of<Arm>(q_free).col(m) - c0;
     if (d.norm() < 1e-4) continue;
     const double r_A = 0.02, r_m = Spheres::kRadius[static_cast<std::size_t>(m)];
-    // Only the tip sphere near it: the others (iiwa7's overlap the tip's) at least 5 mm away.
+    // No other sphere touching it or within 5 mm (iiwa7's spheres overlap the tip's), so that
+    // holding is clear and the call ends off_target.
     const Eigen::Vector3d p_near = c0 - d.normalized() * (r_m + r_A + 0.01);
     const auto c_all = centres_of<Arm>(q);
     bool others_clear = true;

@@ -52,10 +52,11 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
 
   /// One control step of period dt_s from q_now toward `target` (Algorithm 2): at most
   /// track_iterations + track_fallback_iterations iterations (two passes) inside the box
-  /// [q_min, q_max] and |q_cmd - q_now| <= vmax dt_s (clamped, never wrapped). The final command is checked against holding before it is
-  /// returned; statuses: converged, off_target (collision-free, not there yet), evading
-  /// (collision predicted even when holding; the step lowers the worst psi), hold
-  /// (q_cmd = q_now), invalid_input (q_cmd = q_now made safe).
+  /// [q_min, q_max] and |q_cmd - q_now| <= vmax dt_s (clamped, never wrapped); near an obstacle
+  /// each task step is at most track_task_fraction of vmax dt. The final command is checked
+  /// against holding before it is returned; statuses: converged, off_target (collision-free,
+  /// not there yet), evading (collision predicted even when holding; the step lowers the worst
+  /// psi), hold (q_cmd = q_now), invalid_input (q_cmd = q_now made safe).
   template <class SceneT>
   SolveResult<S> track(const Target<S>& target, const JointVector& q_now, const SceneT& scene, S dt_s,
                        JointVector& q_cmd) noexcept {
