@@ -188,34 +188,32 @@ TYPED_TEST(Invalid, BadSceneEntries) {
 TYPED_TEST(Invalid, BadParameters) {
   using S = typename TypeParam::S;
   Fixture<TypeParam> f;
+  const auto expect_rejected = [&f](const cfik::SolverParams<S>& p) {
+    f.solver.set_params(p);
+    f.expect_invalid(f.target, f.q, static_cast<const RawScene<S>*>(nullptr), S(0.01), f.q);
+  };
   cfik::SolverParams<S> p;
   p.tau_s = S(0);
-  f.solver.set_params(p);
-  f.expect_invalid(f.target, f.q, static_cast<const RawScene<S>*>(nullptr), S(0.01), f.q);
+  expect_rejected(p);
   p = cfik::SolverParams<S>{};
   p.damping = S(0);
-  f.solver.set_params(p);
-  f.expect_invalid(f.target, f.q, static_cast<const RawScene<S>*>(nullptr), S(0.01), f.q);
+  expect_rejected(p);
   p = cfik::SolverParams<S>{};
   p.max_iterations = 0;
-  f.solver.set_params(p);
-  f.expect_invalid(f.target, f.q, static_cast<const RawScene<S>*>(nullptr), S(0.01), f.q);
+  expect_rejected(p);
   // track's budgets and its task-step fraction, (0, 1].
   const S nan = std::numeric_limits<S>::quiet_NaN();
   for (const S fraction : {S(0), S(-0.25), S(1.5), nan}) {
     p = cfik::SolverParams<S>{};
     p.track_task_fraction = fraction;
-    f.solver.set_params(p);
-    f.expect_invalid(f.target, f.q, static_cast<const RawScene<S>*>(nullptr), S(0.01), f.q);
+    expect_rejected(p);
   }
   p = cfik::SolverParams<S>{};
   p.track_fallback_iterations = -1;
-  f.solver.set_params(p);
-  f.expect_invalid(f.target, f.q, static_cast<const RawScene<S>*>(nullptr), S(0.01), f.q);
+  expect_rejected(p);
   p = cfik::SolverParams<S>{};
   p.track_iterations = 0;
-  f.solver.set_params(p);
-  f.expect_invalid(f.target, f.q, static_cast<const RawScene<S>*>(nullptr), S(0.01), f.q);
+  expect_rejected(p);
 }
 
 }  // namespace

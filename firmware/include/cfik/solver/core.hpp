@@ -197,12 +197,7 @@ class Core {
       // whole speed.
       if (!task_step(pose, lambda2, true)) return false;
       have_task_step = true;
-      S scale = S(1);
-      for (int j = 0; j < kDof; ++j) {
-        const S a = std::abs(dq_[j]);
-        const S lim = task_fraction_ * (*task_cap_)[j];
-        if (a * scale > lim) scale = lim / a;
-      }
+      const S scale = step_scale<S, kDof>(dq_, *task_cap_, task_fraction_);
       if (scale < S(1)) {
         dq_ *= scale;
         r_e_ *= scale;

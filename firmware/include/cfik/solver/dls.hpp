@@ -69,14 +69,22 @@ inline bool stack_scalar_task(const Eigen::Matrix<S, N, 1>& a, S b, S lambda2, E
   return true;
 }
 
-/// Scales dq uniformly so that |dq_i| <= cap_i for every i (keeps the direction).
+/// The largest factor in (0, 1] that keeps |factor dq_i| <= fraction cap_i for every i.
 template <typename S, int N>
-inline void limit_step(Eigen::Matrix<S, N, 1>& dq, const Eigen::Matrix<S, N, 1>& cap) noexcept {
+inline S step_scale(const Eigen::Matrix<S, N, 1>& dq, const Eigen::Matrix<S, N, 1>& cap, S fraction = S(1)) noexcept {
   S scale = S(1);
   for (int i = 0; i < N; ++i) {
     const S a = dq[i] < S(0) ? -dq[i] : dq[i];
-    if (a * scale > cap[i]) scale = cap[i] / a;
+    const S lim = fraction * cap[i];
+    if (a * scale > lim) scale = lim / a;
   }
+  return scale;
+}
+
+/// Scales dq uniformly so that |dq_i| <= cap_i for every i (keeps the direction).
+template <typename S, int N>
+inline void limit_step(Eigen::Matrix<S, N, 1>& dq, const Eigen::Matrix<S, N, 1>& cap) noexcept {
+  const S scale = step_scale<S, N>(dq, cap);
   if (scale < S(1)) dq *= scale;
 }
 
