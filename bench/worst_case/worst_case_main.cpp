@@ -57,12 +57,12 @@ int run_arm(const Options& opt, std::FILE* csv, int& calls) {
   typename R::Q q_out;
   int violations = 0;
   for (Entry<R> e : corpus.entries) {
-    if (opt.track_iterations > 0 && e.entry == EntryPoint::track) {
-      e.params.track_iterations = opt.track_iterations;
-      e.params.track_fallback_iterations = opt.track_iterations;
-    }
-    if (opt.fallback_iterations >= 0 && e.entry == EntryPoint::track) {
-      e.params.track_fallback_iterations = opt.fallback_iterations;
+    if (e.entry == EntryPoint::track) {
+      if (opt.track_iterations > 0) {
+        e.params.track_iterations = opt.track_iterations;
+        e.params.track_fallback_iterations = opt.track_iterations;
+      }
+      if (opt.fallback_iterations >= 0) e.params.track_fallback_iterations = opt.fallback_iterations;
     }
     const std::string label = corpus.arm + "/" + to_string(e.entry) + "/" + e.name;
     if (opt.filter && label.find(opt.filter) == std::string::npos) continue;

@@ -219,14 +219,16 @@ TYPED_TEST(Track, NearAnObstacleTheTaskStepIsShort) {
     ASSERT_EQ(solver.track(target, q, static_cast<S>(dt), q_free).status, cfik::Status::off_target);
     if (fraction_of_box(q, q_free) < 0.999) continue;  // the step must be longer than the fraction
     const int m = Spheres::kSpheres - 1;
-    const Eigen::Vector3d c0 = centres_of<Arm>(q).col(m);
+    const auto c_all = centres_of<Arm>(q);
+    const Eigen::Vector3d c0 = c_all.col(m);
     const Eigen::Vector3d d = centres_of<Arm>(q_free).col(m) - c0;
     if (d.norm() < 1e-4) continue;
     const double r_A = 0.02, r_m = Spheres::kRadius[static_cast<std::size_t>(m)];
+    // The obstacle's centre `gap` behind the tip sphere's surface, against its motion.
+    const auto behind_tip = [&](double gap) -> Eigen::Vector3d { return c0 - d.normalized() * (r_m + r_A + gap); };
     // No other sphere touching it or within 5 mm (iiwa7's spheres overlap the tip's), so that
     // holding is clear and the call ends off_target.
-    const Eigen::Vector3d p_near = c0 - d.normalized() * (r_m + r_A + 0.01);
-    const auto c_all = centres_of<Arm>(q);
+    const Eigen::Vector3d p_near = behind_tip(0.01);
     bool others_clear = true;
     for (int k = 0; k < m; ++k) {
       others_clear = others_clear && (c_all.col(k) - p_near).norm() - Spheres::kRadius[static_cast<std::size_t>(k)] - r_A > 0.005;
@@ -235,7 +237,7 @@ TYPED_TEST(Track, NearAnObstacleTheTaskStepIsShort) {
     for (const double gap : {0.01, 0.5}) {
       cfik::Scene<S> scene;
       cfik::SphereObstacle<S> o;
-      o.p_B = (c0 - d.normalized() * (r_m + r_A + gap)).cast<S>();
+      o.p_B = behind_tip(gap).template cast<S>();
       o.radius_m = static_cast<S>(r_A);
       ASSERT_EQ(scene.add_sphere(o), cfik::AddResult::ok);
       Q q_cmd;
