@@ -809,3 +809,65 @@ TEST(ControlLoop, AvoidanceOffIgnoresTheSceneAvoidanceOnNeverOverlaps) {
 }
 
 }  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// The warm start's input: the loop tells each track call what its previous call did.
+
+TEST(ControlLoop, EachTrackCallIsToldThePreviousCallAndABusFaultClearsIt) {
+  cfik::ControlLoopConfig<double> cfg = loop_config();
+  cfg.solver.track_warm_start = cfik::WarmStart::always;
+  Rig rig(cfg);
+  ASSERT_NO_FATAL_FAILURE(rig.start(start_q()));
+  const auto target = target_of(goal_q());
+  EmptyScene scene;
+  int k = 0;
+  Report prev = rig.loop.cycle(at_us(k++), target, scene);
+  EXPECT_EQ(prev.previous.status, cfik::Status::invalid_input) << "the first call has no previous";
+  for (int i = 0; i < 5; ++i) {
+    const Report rep = rig.loop.cycle(at_us(k++), target, scene);
+    EXPECT_EQ(rep.previous.q_now, prev.q_measured) << "cycle " << k;
+    EXPECT_EQ(rep.previous.q_cmd, prev.q_command) << "cycle " << k;
+    EXPECT_EQ(rep.previous.status, prev.status) << "cycle " << k;
+    // The previous command was carried out (loopback, no lag): the call was given a usable one.
+    EXPECT_EQ(rep.q_measured, prev.q_command) << "cycle " << k;
+    prev = rep;
+  }
+  ASSERT_EQ(rig.bus.inject_fault(2, hal::JointHealth::drive_fault, 0x2310), hal::Result::ok);
+  EXPECT_EQ(rig.loop.cycle(at_us(k++), target, scene).status, cfik::Status::hold);
+  ASSERT_EQ(rig.bus.clear_fault(2), hal::Result::ok);
+  const Report after = rig.loop.cycle(at_us(k++), target, scene);
+  EXPECT_EQ(after.previous.status, cfik::Status::invalid_input) << "no solver call in the faulted cycle";
+}
+
+TEST(ControlLoop, WarmStartedLoopConvergesWithinPositionAndVelocityLimits) {
+  // The same task as ConvergesOnALoopbackBus..., with the warm start in both policies and the
+  // damped share: every command inside the limits and within vmax dt of its measurement, and
+  // the bus's true pose ends on the target (FK of the bus's own positions).
+  const Eigen::Matrix4d X_BT = fk(goal_q());
+  const auto target = target_of(goal_q());
+  for (const auto policy : {cfik::WarmStart::always, cfik::WarmStart::after_miss}) {
+    for (const double beta : {0.75, 1.0}) {
+      cfik::ControlLoopConfig<double> cfg = loop_config();
+      cfg.solver.track_warm_start = policy;
+      cfg.solver.track_warm_beta = beta;
+      Rig rig(cfg);
+      ASSERT_NO_FATAL_FAILURE(rig.start(start_q()));
+      EmptyScene scene;
+      bool converged = false;
+      for (int k = 0; k < 400 && !converged; ++k) {
+        const Report& rep = rig.loop.cycle(at_us(k), target, scene);
+        ASSERT_TRUE(rep.status == cfik::Status::converged || rep.status == cfik::Status::off_target)
+            << cfik::to_string(rep.status);
+        ASSERT_TRUE(inside_limits(rep.q_command));
+        ASSERT_TRUE(within_velocity_limits(rep.q_command, rep.q_measured)) << "cycle " << k;
+        converged = rep.status == cfik::Status::converged;
+      }
+      // One more cycle so that the bus carries out the converged command.
+      rig.loop.cycle(at_us(400), target, scene);
+      EXPECT_TRUE(converged) << "beta " << beta;
+      const Eigen::Matrix4d X_BE = fk(rig.actual());
+      EXPECT_LT(pos_err_m(X_BT, X_BE), 1e-5) << "beta " << beta;
+      EXPECT_LT(rot_err_rad(X_BT, X_BE), 1e-5) << "beta " << beta;
+    }
+  }
+}

@@ -1,6 +1,8 @@
 # Tests of the CFIK solver (firmware/include/cfik/solver/).
 #   cfik_solver_solve_test     solve: random targets (independent FK), wrap rule, point tasks
 #   cfik_solver_track_test     track: limits, velocity limits, convergence, holding / evading
+#   cfik_solver_warm_start_test track told its previous call: unchanged when the warm start does
+#                              not apply, the previous motion as first iterate, safe when it does
 #   cfik_solver_invalid_test   every invalid input: its status and safe outputs
 #   cfik_solver_gradient_test  grad psi(q) vs finite differences of the summed psi(q)
 #   cfik_solver_property_test  random scenes: limits, velocity limits, brute-force geometry
@@ -9,12 +11,12 @@
 #   cfik_solver_cholesky_test  the fixed-size Cholesky against Eigen::LLT and A = L L^T
 #   cfik_solver_dls_test       damped least squares: residuals of the normal equations
 #
-# The last two are small binaries of their own (no Solver in them). The first seven are one
+# The last two are small binaries of their own (no Solver in them). The first eight are one
 # binary, cfik_solver_tests, compiled as one translation unit (UNITY_BUILD): every file
 # instantiates the same Solver<arm, spheres, float/double> and its Eigen expressions, which is
-# nearly all of a file's compile time, so one unit compiles them once instead of seven times.
+# nearly all of a file's compile time, so one unit compiles them once instead of eight times.
 # Each file stays its own ctest test (the names above), selected by its gtest suites.
-set(_solver_test_files solve track invalid gradient property section52 worst_case)
+set(_solver_test_files solve track warm_start invalid gradient property section52 worst_case)
 set(_solver_test_sources)
 foreach(_f IN LISTS _solver_test_files)
   list(APPEND _solver_test_sources "${CMAKE_CURRENT_SOURCE_DIR}/${_f}_test.cpp")
@@ -29,6 +31,7 @@ target_include_directories(cfik_solver_tests PRIVATE "${PROJECT_SOURCE_DIR}/benc
 # <file>: its gtest suites (typed suites as Suite/*).
 set(_suites_solve "Solve/*:Table1Wrap.*")
 set(_suites_track "Track/*:TrackHold.*:TrackStatic.*")
+set(_suites_warm_start "WarmStart/*")
 set(_suites_invalid "Invalid/*")
 set(_suites_gradient "Gradient/*:GradientFloat.*")
 set(_suites_property "Property/*")

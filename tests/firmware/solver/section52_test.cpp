@@ -23,8 +23,10 @@ class Section52 : public ::testing::Test {};
 using BaxterArms = ::testing::Types<BaxterD, BaxterF>;
 TYPED_TEST_SUITE(Section52, BaxterArms);
 
-TYPED_TEST(Section52, LyapunovFunctionDecreasesToTheTolerance) {
-  using Arm = TypeParam;
+// The example with `p` (its eps_pos_m set here), each step told the previous one as the control
+// loop tells it (TrackPrevious); steps_out: the steps to convergence (0 if a check failed first).
+template <class Arm>
+void run_section52_into(cfik::SolverParams<typename Arm::S> p, int& steps_out) {
   using S = typename Arm::S;
   using Chain = typename Arm::Chain;
   using Spheres = typename Arm::Spheres;
@@ -53,7 +55,6 @@ TYPED_TEST(Section52, LyapunovFunctionDecreasesToTheTolerance) {
 
   typename Sv::JointVector q;
   q << S(-0.18), S(-1.0), S(1.19), S(1.94), S(-0.67), S(1.03), S(0.50);
-  cfik::SolverParams<S> p;
   p.eps_pos_m = static_cast<S>(tol<S>());
   Sv solver(p);
   const double dt = 0.01;
@@ -75,6 +76,7 @@ TYPED_TEST(Section52, LyapunovFunctionDecreasesToTheTolerance) {
   std::vector<double> V{lyapunov(q)};
   cfik::Status last = cfik::Status::hold;
   int steps = 0;
+  typename Sv::Previous prev;  // none before the first step
   for (; steps < 800 && last != cfik::Status::converged; ++steps) {  // at most 8 s
     cfik::Scene<S> scene;
     cfik::SphereObstacle<S> o;
@@ -83,7 +85,7 @@ TYPED_TEST(Section52, LyapunovFunctionDecreasesToTheTolerance) {
     o.radius_m = static_cast<S>(r_A);
     ASSERT_EQ(scene.add_sphere(o), cfik::AddResult::ok);
     typename Sv::JointVector q_cmd;
-    const auto r = solver.track(target, q, scene, static_cast<S>(dt), q_cmd);
+    const auto r = solver.track(target, q, scene, static_cast<S>(dt), prev, q_cmd);
     // No predicted collision at any step: the command is collision-free.
     ASSERT_TRUE(r.status == cfik::Status::converged || r.status == cfik::Status::off_target)
         << "step " << steps << " " << cfik::to_string(r.status);
@@ -96,6 +98,9 @@ TYPED_TEST(Section52, LyapunovFunctionDecreasesToTheTolerance) {
     for (int k = 0; k < Spheres::kSpheres; ++k) {
       ASSERT_GT((c.col(k) - p_A).norm(), Spheres::kRadius[std::size_t(k)] + r_A);
     }
+    prev.q_now = q;
+    prev.q_cmd = q_cmd;
+    prev.status = r.status;
     q = q_cmd;
     last = r.status;
     V.push_back(lyapunov(q));
@@ -108,8 +113,37 @@ TYPED_TEST(Section52, LyapunovFunctionDecreasesToTheTolerance) {
   }
   EXPECT_LE(V.back(), 2.5 * tol<S>() * tol<S>() * 2);  // every error <= tol (5 squared errors / 2)
   EXPECT_GT(V.front(), 0.1);
-  std::printf("Section 5.2 (%s): V %.3g -> %.3g in %d steps of %.0f ms\n", sizeof(S) == 8 ? "double" : "float",
-              V.front(), V.back(), steps, dt * 1e3);
+  std::printf("Section 5.2 (%s, warm start %d, beta %.2f, %d + %d iterations): V %.3g -> %.3g in %d steps of %.0f ms\n",
+              sizeof(S) == 8 ? "double" : "float", static_cast<int>(p.track_warm_start),
+              static_cast<double>(p.track_warm_beta), p.track_iterations, p.track_fallback_iterations, V.front(),
+              V.back(), steps, dt * 1e3);
+  steps_out = steps;
+}
+
+template <class Arm>
+int run_section52(cfik::SolverParams<typename Arm::S> p) {
+  int steps = 0;
+  run_section52_into<Arm>(p, steps);
+  return steps;
+}
+
+TYPED_TEST(Section52, LyapunovFunctionDecreasesToTheTolerance) {
+  const int steps = run_section52<TypeParam>(cfik::SolverParams<typename TypeParam::S>{});
+  EXPECT_GT(steps, 0);
+}
+
+// The warm start's settings: each must converge with V monotone. Not beta 1 at 8 + 8
+// iterations: the undamped warm start carries the previous step's null-space motion on and
+// stalls here (V 0.014 after 800 steps, docs/solver.md "Warm start").
+TYPED_TEST(Section52, ConvergesWithTheWarmStartSettings) {
+  using S = typename TypeParam::S;
+  for (const auto policy : {cfik::WarmStart::off, cfik::WarmStart::always, cfik::WarmStart::after_miss}) {
+    cfik::SolverParams<S> p;
+    p.track_warm_start = policy;
+    p.track_warm_beta = S(0.75);
+    SCOPED_TRACE(::testing::Message() << "warm start " << static_cast<int>(policy));
+    EXPECT_GT(run_section52<TypeParam>(p), 0);
+  }
 }
 
 }  // namespace

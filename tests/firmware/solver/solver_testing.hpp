@@ -154,6 +154,19 @@ bool inside_limits(const Q& q, const std::array<double, Q::RowsAtCompileTime>& l
   return true;
 }
 
+/// Sphere centres of q, in double.
+template <class Arm, class Q>
+Eigen::Matrix<double, 3, Arm::Spheres::kSpheres> centres_of(const Q& q) {
+  using Chain = typename Arm::Chain;
+  Eigen::Matrix<double, Chain::kDof, 1> qd;
+  for (int i = 0; i < Chain::kDof; ++i) qd[i] = static_cast<double>(q[i]);
+  typename Chain::template Frames<double> f;
+  Chain::link_frames(qd, f);
+  Eigen::Matrix<double, 3, Arm::Spheres::kSpheres> c;
+  Arm::Spheres::centres(f, c);
+  return c;
+}
+
 /// Convergence tolerance the tests ask for: 1e-6 in double, 2e-5 in float (float FK resolves
 /// about 1e-7 m on a 1 m arm; 1e-6 is at its noise floor).
 template <typename S>

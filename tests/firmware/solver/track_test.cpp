@@ -134,19 +134,6 @@ TYPED_TEST(Track, AtTheTargetHoldsStill) {
   EXPECT_EQ(q_cmd, q);
 }
 
-// Sphere centres of q, in double.
-template <class Arm, class Q>
-Eigen::Matrix<double, 3, Arm::Spheres::kSpheres> centres_of(const Q& q) {
-  using Chain = typename Arm::Chain;
-  Eigen::Matrix<double, Chain::kDof, 1> qd;
-  for (int i = 0; i < Chain::kDof; ++i) qd[i] = static_cast<double>(q[i]);
-  typename Chain::template Frames<double> f;
-  Chain::link_frames(qd, f);
-  Eigen::Matrix<double, 3, Arm::Spheres::kSpheres> c;
-  Arm::Spheres::centres(f, c);
-  return c;
-}
-
 // Worst psi of the arm at q when it holds (v_m = 0), every pair, in double.
 template <class Arm, class Q, class SceneT>
 double hold_psi(const Q& q, const SceneT& scene, double dt, double margin) {

@@ -105,6 +105,29 @@ TEST(ScenarioLoader, SweepErrors) {
   expect_error(base + "sweep: {dy_m: [a, 1]}\n", "13", "sweep.dy_m[0]", "expected a number");
   expect_error(base + "sweep: [1, 2]\n", "13", "sweep", "expected a mapping");
 }
+TEST(ScenarioLoader, WarmStart) {
+  std::string error;
+  const auto cold = cfik::cell::load_scenario(write_temp("cold.yaml", kMinimal), error);
+  ASSERT_TRUE(cold.has_value()) << error;
+  EXPECT_EQ(cold->track_warm_start, -1) << "absent: the solver's default";
+  EXPECT_LT(cold->track_warm_beta, 0.0);
+  const char* names[] = {"off", "always", "after_miss"};
+  for (int i = 0; i < 3; ++i) {
+    const std::string text = replaced(kMinimal, "duration_s: 1\n",
+                                      std::string("duration_s: 1\nsolver: {track_warm_start: ") + names[i] +
+                                          ", track_warm_beta: 0.75}\n");
+    const auto s = cfik::cell::load_scenario(write_temp("warm.yaml", text), error);
+    ASSERT_TRUE(s.has_value()) << error;
+    EXPECT_EQ(s->track_warm_start, i) << names[i];
+    EXPECT_EQ(s->track_warm_beta, 0.75);
+  }
+  expect_error(replaced(kMinimal, "duration_s: 1\n", "duration_s: 1\nsolver: {track_warm_start: sometimes}\n"), "4",
+               "solver.track_warm_start", "must be off, always or after_miss");
+  expect_error(replaced(kMinimal, "duration_s: 1\n", "duration_s: 1\nsolver: {track_warm_beta: 1.5}\n"), "4",
+               "solver.track_warm_beta", "must be in (0, 1]");
+  expect_error(replaced(kMinimal, "duration_s: 1\n", "duration_s: 1\nsolver: {track_warm_beta: 0}\n"), "4",
+               "solver.track_warm_beta", "must be in (0, 1]");
+}
 TEST(ScenarioLoader, BadYaml) { expect_error(std::string(kMinimal) + "  - [unclosed\n", "14", "yaml", ""); }
 TEST(ScenarioLoader, MissingFile) {
   std::string error;

@@ -73,3 +73,33 @@ TEST(TrackReplay, ReRunsEveryCfikCallExactlyAndLeavesTheRunUnchanged) {
   // The re-runs include the expensive calls, not only trivial ones.
   EXPECT_GT(full_budget, 0);
 }
+
+// With the warm start on, a call depends on the previous one; the loop passes it explicitly
+// (CycleReport::previous) and the replay passes the same, so every call still re-runs exactly.
+TEST(TrackReplay, ReRunsEveryWarmStartedCallExactly) {
+  cfik::cell::Scenario sc = three_arms();
+  sc.track_warm_start = 2;  // cfik::WarmStart::after_miss
+  std::map<std::string, std::vector<Probed>> probed;
+  const auto probe = [&](const std::string& arm, cfik::cell::TrackReplay& replay) {
+    replay.run();
+    probed[arm].push_back({replay.status(), replay.iterations(), replay.reproduced()});
+  };
+  const cfik::cell::RunResult warm = cfik::cell::run_cell(sc, true, {}, {}, {}, probe);
+  const cfik::cell::RunResult cold = cfik::cell::run_cell(three_arms(), true);
+  int calls = 0, changed = 0;
+  for (std::size_t a = 0; a < sc.arms.size(); ++a) {
+    const auto& trace = warm.arm_traces[a];
+    ASSERT_EQ(trace.size(), cold.arm_traces[a].size());
+    for (std::size_t c = 0; c < trace.size(); ++c) changed += trace[c].q_cmd != cold.arm_traces[a][c].q_cmd;
+    if (!sc.arms[a].cfik) continue;
+    const auto& p = probed[sc.arms[a].name];
+    ASSERT_EQ(p.size(), trace.size());
+    for (std::size_t c = 0; c < p.size(); ++c, ++calls) {
+      EXPECT_TRUE(p[c].reproduced) << sc.arms[a].name << " cycle " << c;
+      EXPECT_EQ(p[c].status, trace[c].status) << sc.arms[a].name << " cycle " << c;
+      EXPECT_EQ(p[c].iterations, trace[c].iterations) << sc.arms[a].name << " cycle " << c;
+    }
+  }
+  EXPECT_GT(calls, 0);
+  EXPECT_GT(changed, 0) << "the warm start changed nothing in the run: the replay saw only cold calls";
+}

@@ -99,7 +99,7 @@ class ArmControllerImpl final : public ArmController {
       scene_ = &scene;
       dt_s_ = dt_s;
     }
-    void run() override { result_ = solver_.track(target_, rep_->q_measured, *scene_, dt_s_, q_cmd_); }
+    void run() override { result_ = solver_.track(target_, rep_->q_measured, *scene_, dt_s_, rep_->previous, q_cmd_); }
     bool reproduced() const override {
       const bool same = result_.status == rep_->solve.status && result_.iterations == rep_->solve.iterations;
       // On hold / invalid_input the loop sends q_measured, not the solver's command.
@@ -151,6 +151,8 @@ class ArmControllerImpl final : public ArmController {
       lc.solver.track_fallback_iterations = c.track_iterations;
     }
     if (c.track_fallback_iterations >= 0) lc.solver.track_fallback_iterations = c.track_fallback_iterations;
+    if (c.track_warm_start >= 0) lc.solver.track_warm_start = static_cast<WarmStart>(c.track_warm_start);
+    if (c.track_warm_beta > 0.0) lc.solver.track_warm_beta = c.track_warm_beta;
     return lc;
   }
 

@@ -75,6 +75,8 @@ RunResult run_cell(const Scenario& sc, bool avoidance, const std::function<void(
     cc.margin_m = sc.margin_m;
     cc.track_iterations = sc.track_iterations;
     cc.track_fallback_iterations = sc.track_fallback_iterations;
+    cc.track_warm_start = sc.track_warm_start;
+    cc.track_warm_beta = sc.track_warm_beta;
     cc.start_q = a.spec->start_q;
     if (bus_factory) {
       const ArmSpec* spec = a.spec;

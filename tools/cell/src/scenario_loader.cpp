@@ -207,6 +207,17 @@ Scenario scenario(const YAML::Node& root) {
     s.track_iterations = static_cast<int>(number_or(p, "track_iterations", -1, "solver"));
     s.track_fallback_iterations = static_cast<int>(number_or(p, "track_fallback_iterations", -1, "solver"));
     if (!(s.tau_s > 0)) fail(p["tau_s"], "solver.tau_s", "must be > 0");
+    if (YAML::Node w = p["track_warm_start"]) {
+      const std::string v = text(w, "solver.track_warm_start");
+      if (v == "off") s.track_warm_start = 0;
+      else if (v == "always") s.track_warm_start = 1;
+      else if (v == "after_miss") s.track_warm_start = 2;
+      else fail(w, "solver.track_warm_start", "must be off, always or after_miss");
+    }
+    if (YAML::Node b = p["track_warm_beta"]) {
+      s.track_warm_beta = number(b, "solver.track_warm_beta");
+      if (!(s.track_warm_beta > 0.0 && s.track_warm_beta <= 1.0)) fail(b, "solver.track_warm_beta", "must be in (0, 1]");
+    }
   }
   if (YAML::Node sw = root["sweep"]) s.sweep = sweep_spec(sw);
   const YAML::Node arms = need(root, "arms", "");

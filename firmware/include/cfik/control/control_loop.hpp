@@ -46,6 +46,7 @@ class ControlLoop {
   using Scalar = S;
   using SolverType = Solver<Chain, Spheres, S>;
   using JointVector = typename SolverType::JointVector;
+  using Previous = typename SolverType::Previous;
 
   /// What one cycle did.
   struct CycleReport {
@@ -54,6 +55,9 @@ class ControlLoop {
     SolveResult<S> solve{};
     JointVector q_measured = JointVector::Zero();
     JointVector q_command = JointVector::Zero();
+    /// What the track call was told about the loop's previous one (its warm start input;
+    /// status invalid_input when there was none). A replay of the call needs it.
+    Previous previous{};
     std::uint32_t step_us = 0;  ///< the cycle's own work, measured with the stopwatch
     int faulty_joint = -1;      ///< first joint whose health is not ok, -1 if none
     hal::JointHealth health = hal::JointHealth::ok;
@@ -78,6 +82,7 @@ class ControlLoop {
     } else {
       report_.status = Status::hold;
       report_.q_command = have_command_ ? last_command_ : report_.q_measured;
+      previous_.status = Status::invalid_input;  // no solver call this cycle: nothing to continue
       if (report_.bus == hal::Result::retry) ++counters_.bus_retries; else ++counters_.bus_errors;
     }
     if (report_.status == Status::hold || report_.status == Status::invalid_input) ++counters_.holds;
@@ -125,15 +130,19 @@ class ControlLoop {
   template <class SceneT>
   void track(const Target<S>& target, const SceneT& scene) noexcept {
     const JointVector& q_now = report_.q_measured;
+    report_.previous = previous_;
     if (config_.avoidance) {
-      report_.solve = solver_.track(target, q_now, scene, dt_s(), report_.q_command);
+      report_.solve = solver_.track(target, q_now, scene, dt_s(), previous_, report_.q_command);
     } else {
-      report_.solve = solver_.track(target, q_now, empty_scene_, dt_s(), report_.q_command);
+      report_.solve = solver_.track(target, q_now, empty_scene_, dt_s(), previous_, report_.q_command);
     }
     report_.status = report_.solve.status;
     if (report_.status == Status::hold || report_.status == Status::invalid_input) {
       report_.q_command = q_now;
     }
+    previous_.q_now = q_now;
+    previous_.q_cmd = report_.q_command;
+    previous_.status = report_.status;
   }
 
   void write_commands(std::uint64_t now_us) noexcept {
@@ -154,6 +163,7 @@ class ControlLoop {
   hal::JointState states_[static_cast<std::size_t>(kDof)]{};
   hal::JointCommand commands_[static_cast<std::size_t>(kDof)]{};
   JointVector last_command_ = JointVector::Zero();
+  Previous previous_{};  // the last track call, for the next one's warm start
   bool have_command_ = false;
   ControlLoopCounters counters_{};
   CycleReport report_{};

@@ -11,6 +11,13 @@
 
 namespace cfik {
 
+/// When track starts its null-space pass from the previous step's motion (TrackPrevious).
+enum class WarmStart : std::uint8_t {
+  off,         ///< never: every pass starts from q_now
+  always,      ///< after every previous call that moved the arm (converged, off_target, evading)
+  after_miss,  ///< only after a previous call that did not converge (off_target, evading)
+};
+
 /// Tuning of Solver. The first six fields carry the paper's defaults (Section 6.1).
 template <typename S>
 struct SolverParams {
@@ -47,6 +54,15 @@ struct SolverParams {
   /// rows' linearisation of psi true, so an iteration near an obstacle lands collision-free
   /// instead of being thrown back (docs/solver.md, "Short task steps near obstacles").
   S track_task_fraction = S(0.25);
+  /// track: when the caller passes the previous call (TrackPrevious; ControlLoop does), the
+  /// null-space pass spends its first iteration on q_now + track_warm_beta (q_cmd' - q_now'),
+  /// the previous step's motion, instead of a Newton step from q_now (docs/solver.md, "Warm
+  /// start"). Holding stays the reference of every check, so it changes where the search
+  /// starts, not what is safe. A call without the previous is not warm-started.
+  WarmStart track_warm_start = WarmStart::always;
+  /// The share of the previous step's motion, in (0, 1]. Below 1 the carried motion decays; at
+  /// 1 it is momentum, which stalls the paper's Section 5.2 example at 8 + 8 iterations.
+  S track_warm_beta = S(0.75);
   std::uint64_t seed = 1;    ///< seed of the restart generator (re-seeded at every solve call)
   /// solve: the dt that turns configuration changes into sphere velocities,
   /// v_m = (p_m(q) - p_m(q_seed)) / solve_dt_s. 0 (the default) means a static check: the

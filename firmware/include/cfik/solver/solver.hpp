@@ -21,6 +21,16 @@
 
 namespace cfik {
 
+/// The previous track call of the same arm, as its caller saw it: what a warm start
+/// (SolverParams::track_warm_start) continues. An explicit input, so that a call stays a pure
+/// function of its arguments (replays, tests). Real-time safe: yes (plain data).
+template <typename S, int N>
+struct TrackPrevious {
+  Eigen::Matrix<S, N, 1> q_now = Eigen::Matrix<S, N, 1>::Zero();  ///< that call's q_now (rad)
+  Eigen::Matrix<S, N, 1> q_cmd = Eigen::Matrix<S, N, 1>::Zero();  ///< the command it returned (rad)
+  Status status = Status::invalid_input;  ///< its status; hold or invalid_input: nothing to continue
+};
+
 template <class Chain, class Spheres, typename S = double>
 class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
   using Base = solver_detail::SolverBase<Chain, Spheres, S>;
@@ -29,6 +39,7 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
   static constexpr int kDof = Chain::kDof;
   static constexpr int kSpheres = Spheres::kSpheres;
   using JointVector = Eigen::Matrix<S, kDof, 1>;
+  using Previous = TrackPrevious<S, kDof>;
 
   explicit Solver(const SolverParams<S>& params = SolverParams<S>{}) noexcept : Base(params) {}
 
@@ -60,10 +71,18 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
   template <class SceneT>
   SolveResult<S> track(const Target<S>& target, const JointVector& q_now, const SceneT& scene, S dt_s,
                        JointVector& q_cmd) noexcept {
-    return track_impl(target, q_now, &scene, dt_s, q_cmd);
+    return track_impl(target, q_now, &scene, dt_s, nullptr, q_cmd);
   }
   SolveResult<S> track(const Target<S>& target, const JointVector& q_now, S dt_s, JointVector& q_cmd) noexcept {
-    return track_impl<solver_detail::NoScene>(target, q_now, nullptr, dt_s, q_cmd);
+    return track_impl<solver_detail::NoScene>(target, q_now, nullptr, dt_s, nullptr, q_cmd);
+  }
+  /// The same step, told what the previous call of this arm did (`previous`, normally the
+  /// control loop's last call). With SolverParams::track_warm_start off, or when `previous`
+  /// does not qualify (see warm_iterate), the result is exactly that of the call without it.
+  template <class SceneT>
+  SolveResult<S> track(const Target<S>& target, const JointVector& q_now, const SceneT& scene, S dt_s,
+                       const Previous& previous, JointVector& q_cmd) noexcept {
+    return track_impl(target, q_now, &scene, dt_s, &previous, q_cmd);
   }
 
  private:
@@ -103,6 +122,7 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
   // track's workspace: the evaluation at q_now, the centres of the best and of the first pass's
   // candidate (the safety checks read them).
   EvalState hold_state_{};
+  JointVector q_warm_ = JointVector::Zero();
   Centres cand_centres_ = Centres::Zero();
   Centres first_centres_ = Centres::Zero();
 
@@ -185,13 +205,36 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
     return r;
   }
 
+  // The warm iterate q_now + beta (q_cmd' - q_now') clamped into the box [lo_, hi_] (in q_warm_),
+  // or nullptr when there is none: the warm start is off, `prev` is absent, not finite or of a
+  // status the policy excludes, the arm is not within half a step cap of q_cmd' on every joint
+  // (the previous command was not carried out, so its motion says nothing about this step), or
+  // the iterate does not move. Needs velocity_box first.
+  const JointVector* warm_iterate(const Previous* prev, const JointVector& q0) noexcept {
+    if (prev == nullptr || p_.track_warm_start == WarmStart::off) return nullptr;
+    const Status st = prev->status;
+    const bool missed = st == Status::off_target || st == Status::evading;
+    const bool moved = missed || st == Status::converged;
+    if (!(p_.track_warm_start == WarmStart::always ? moved : missed)) return nullptr;
+    if (!solver_detail::all_finite(prev->q_now) || !solver_detail::all_finite(prev->q_cmd)) return nullptr;
+    S shift = S(0);
+    for (int i = 0; i < kDof; ++i) {
+      if (!(std::abs(q0[i] - prev->q_cmd[i]) <= S(0.5) * step_cap_[i])) return nullptr;
+      q_warm_[i] = solver_detail::clamp(q0[i] + p_.track_warm_beta * (prev->q_cmd[i] - prev->q_now[i]), lo_[i], hi_[i]);
+      const S d = std::abs(q_warm_[i] - q0[i]);
+      shift = d > shift ? d : shift;
+    }
+    return shift > std::numeric_limits<S>::epsilon() ? &q_warm_ : nullptr;
+  }
+
   // One tracking pass of at most `budget` iterations from q_now inside [lo_, hi_]; the core
-  // holds the evaluation at q_now (ev_now). Returns the best iterate in cand_ (its evaluation;
+  // holds the evaluation at q_now (ev_now). With q_first, the first iteration goes there
+  // instead of taking a Newton step (the warm start). Returns the best iterate in cand_ (its evaluation;
   // the core's centres are set back to its centres): the collision-free one (psi <= 0) with
   // the smallest task error, else the one with the smallest worst psi.
   template <class SceneT>
   Eval track_pass(const JointVector& q_now, const SceneT* sc, const ConstraintConfig<S>& cfg, AvoidMode m,
-                  const Eval& ev_now, int budget, int& iterations) noexcept {
+                  const Eval& ev_now, int budget, const JointVector* q_first, int& iterations) noexcept {
     JointVector q = q_now;
     Eval ev = ev_now;
     cand_ = q;
@@ -200,25 +243,29 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
     bool best_is_last = true;
     for (int it = 0; it < budget; ++it) {
       if (ev.task_ok && !(ev.psi_max > S(0))) break;
-      const bool avoid = sc != nullptr && ev.banded > 0;
-      if (!core_.compute_step(p_, ev, avoid, m)) break;
-      limit_track_step();
-      // Active set on the box: joints the step pushes out of [lo, hi] are held on that bound and
-      // the others redo the step (one round).
-      if (lock_at_box(q, avoid)) {
-        if (!core_.compute_step(p_, ev, avoid, m, &locked_, &dq_fixed_)) break;
+      if (it == 0 && q_first != nullptr) {
+        q = *q_first;  // inside the box and away from q_now (warm_iterate)
+      } else {
+        const bool avoid = sc != nullptr && ev.banded > 0;
+        if (!core_.compute_step(p_, ev, avoid, m)) break;
         limit_track_step();
+        // Active set on the box: joints the step pushes out of [lo, hi] are held on that bound
+        // and the others redo the step (one round).
+        if (lock_at_box(q, avoid)) {
+          if (!core_.compute_step(p_, ev, avoid, m, &locked_, &dq_fixed_)) break;
+          limit_track_step();
+        }
+        const JointVector& dq = core_.dq();
+        JointVector next = q + dq;
+        S moved = S(0);
+        for (int i = 0; i < kDof; ++i) {
+          next[i] = solver_detail::clamp(next[i], lo_[i], hi_[i]);
+          const S d = std::abs(next[i] - q[i]);
+          moved = d > moved ? d : moved;
+        }
+        if (!(moved > std::numeric_limits<S>::epsilon())) break;
+        q = next;
       }
-      const JointVector& dq = core_.dq();
-      JointVector next = q + dq;
-      S moved = S(0);
-      for (int i = 0; i < kDof; ++i) {
-        next[i] = solver_detail::clamp(next[i], lo_[i], hi_[i]);
-        const S d = std::abs(next[i] - q[i]);
-        moved = d > moved ? d : moved;
-      }
-      if (!(moved > std::numeric_limits<S>::epsilon())) break;
-      q = next;
       ++iterations;
       ev = core_.evaluate(q, p_, sc, cfg, false);
       if (better(ev, best)) {
@@ -236,7 +283,7 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
 
   template <class SceneT>
   SolveResult<S> track_impl(const Target<S>& target, const JointVector& q_now, const SceneT* scene, S dt_s,
-                            JointVector& q_cmd) noexcept {
+                            const Previous* prev, JointVector& q_cmd) noexcept {
     SolveResult<S> r;
     if (!inputs_valid(target, q_now, scene) || !std::isfinite(dt_s) || !(dt_s > S(0))) {
       solver_detail::make_safe<S, kDof>(q_now, Chain::kQMin, Chain::kQMax, q_cmd);
@@ -259,7 +306,8 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
     // Holding: v_m = 0 at q_now.
     const Eval ev_hold = core_.evaluate(q0, p_, sc, cfg, false);
     if (obstacles) core_.save(hold_state_);
-    const Eval ev = track_pass(q0, sc, cfg, mode(), ev_hold, p_.track_iterations, r.iterations);
+    const JointVector* q_warm = warm_iterate(prev, q0);
+    const Eval ev = track_pass(q0, sc, cfg, mode(), ev_hold, p_.track_iterations, q_warm, r.iterations);
     if constexpr (std::is_same_v<SceneT, solver_detail::NoScene>) {
       q_cmd = cand_;
       r.status = ev.task_ok ? Status::converged : Status::off_target;
@@ -282,7 +330,7 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
         first_centres_ = core_.centres();
         core_.restore(hold_state_);
         const Eval ev2 =
-            track_pass(q0, sc, cfg, AvoidMode::priority, ev_hold, p_.track_fallback_iterations, r.iterations);
+            track_pass(q0, sc, cfg, AvoidMode::priority, ev_hold, p_.track_fallback_iterations, nullptr, r.iterations);
         const bool safe2 = candidate_safe(ev2, *scene, dt_s);
         if ((safe2 && (!safe || ev2.V < best.V)) || (!safe && !safe2 && ev2.psi_max < best.psi_max)) {
           best = ev2;

@@ -27,6 +27,9 @@ inline bool params_valid(const SolverParams<S>& p) noexcept {
          p.stall_window >= 1 && p.stall_window <= kMaxStallWindow && finite(p.stall_ratio) &&
          p.stall_ratio > S(0) && p.track_iterations >= 1 && p.track_fallback_iterations >= 0 &&
          finite(p.track_task_fraction) && p.track_task_fraction > S(0) && p.track_task_fraction <= S(1) &&
+         (p.track_warm_start == WarmStart::off || p.track_warm_start == WarmStart::always ||
+          p.track_warm_start == WarmStart::after_miss) &&
+         finite(p.track_warm_beta) && p.track_warm_beta > S(0) && p.track_warm_beta <= S(1) &&
          finite(p.solve_dt_s) && p.solve_dt_s >= S(0) &&
          finite(p.psi_clearance) && p.psi_clearance >= S(0);
 }

@@ -112,6 +112,8 @@ struct Scenario {
   double margin_m = 0.0;
   int track_iterations = -1;           // > 0: both passes of track
   int track_fallback_iterations = -1;  // >= 0: then the second pass alone
+  int track_warm_start = -1;           // >= 0: a cfik::WarmStart (0 off, 1 always, 2 after_miss)
+  double track_warm_beta = -1.0;       // > 0: its share of the previous step
   SweepSpec sweep;
 };
 
