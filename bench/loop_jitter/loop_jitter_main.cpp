@@ -1,6 +1,7 @@
 // cfik_loop_jitter: how punctually a fixed-rate cfik::ControlLoop runs on this host.
 //
-//   cfik_loop_jitter [--seconds N] [--rate HZ] [--mlockall]     (defaults: 10 s at 1000 Hz)
+//   cfik_loop_jitter [--seconds N] [--rate HZ] [--mlockall] [--warm-start off|always|after_miss]
+//                                                     (defaults: 10 s at 1000 Hz, the solver's warm start)
 //
 // iiwa7 (compact set) on a hal::LoopbackBus, driven by cfik::run_fixed_rate on
 // hal::MonotonicClock (absolute deadlines, clock_nanosleep TIMER_ABSTIME), tracking a target
@@ -150,7 +151,7 @@ const char* policy_name(int p) {
 }
 
 int usage() {
-  std::fprintf(stderr, "usage: cfik_loop_jitter [--seconds N] [--rate HZ] [--mlockall]\n");
+  std::fprintf(stderr, "usage: cfik_loop_jitter [--seconds N] [--rate HZ] [--mlockall] [--warm-start off|always|after_miss]\n");
   return 2;
 }
 
@@ -159,6 +160,7 @@ int usage() {
 int main(int argc, char** argv) {
   double seconds = 10.0, rate_hz = 1000.0;
   bool lock = false;
+  cfik::ControlLoopConfig<double> cfg;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--seconds") && i + 1 < argc) {
       seconds = std::atof(argv[++i]);
@@ -166,6 +168,12 @@ int main(int argc, char** argv) {
       rate_hz = std::atof(argv[++i]);
     } else if (!std::strcmp(argv[i], "--mlockall")) {
       lock = true;
+    } else if (!std::strcmp(argv[i], "--warm-start") && i + 1 < argc) {
+      const char* w = argv[++i];
+      if (!std::strcmp(w, "off")) cfg.solver.track_warm_start = cfik::WarmStart::off;
+      else if (!std::strcmp(w, "always")) cfg.solver.track_warm_start = cfik::WarmStart::always;
+      else if (!std::strcmp(w, "after_miss")) cfg.solver.track_warm_start = cfik::WarmStart::after_miss;
+      else return usage();
     } else {
       return usage();
     }
@@ -189,7 +197,6 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "cfik_loop_jitter: loopback bus refused the configuration\n");
     return 1;
   }
-  cfik::ControlLoopConfig<double> cfg;
   cfg.period_us = period_us;
   Loop loop(bus, stopwatch, cfg);
   SceneT scene;
@@ -199,6 +206,9 @@ int main(int argc, char** argv) {
 
   std::printf("cfik_loop_jitter: iiwa7 compact, LoopbackBus, MonotonicClock; %llu cycles at %.0f Hz (period %u us)\n",
               static_cast<unsigned long long>(n_cycles), rate_hz, period_us);
+  static const char* const kWarm[] = {"off", "always", "after_miss"};
+  std::printf("warm start: %s, beta %.2f\n", kWarm[static_cast<int>(cfg.solver.track_warm_start)],
+              cfg.solver.track_warm_beta);
   std::printf("scheduling: %s priority %d; mlockall: %s\n", policy_name(sched_getscheduler(0)),
               [] {
                 sched_param sp{};

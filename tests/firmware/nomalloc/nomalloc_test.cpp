@@ -215,12 +215,17 @@ void exercise(SceneT& scene, int n_solve, int n_track, bool move_human, double f
   solver.solve(bad, q_mid, scene, q_out);                 // invalid input paths
   solver.solve(targets[0], q_mid, q_out);                 // the scene-free overload
   q = q_mid;
+  typename Solver::Previous prev;  // every other call is told the previous one: the warm start's path too
   for (int k = 0; k < n_track; ++k) {
     if (move_human) {
       place_human<S>(scene, 0.9, -1.5 + 0.002 * (k % 1500), M_PI / 2, cfik::Vec3<S>(S(0), S(1), S(0)), floor_z);
     }
-    const auto r = solver.track(targets[static_cast<std::size_t>((k / 50) % kTargets)], q, scene, S(0.002), q_out);
+    const auto& target = targets[static_cast<std::size_t>((k / 50) % kTargets)];
+    const auto r = k % 2 ? solver.track(target, q, scene, S(0.002), prev, q_out) : solver.track(target, q, scene, S(0.002), q_out);
     ++statuses[static_cast<int>(r.status)];
+    prev.q_now = q;
+    prev.q_cmd = q_out;
+    prev.status = r.status;
     q = q_out;
   }
   solver.track(targets[0], q, scene, S(-1), q_out);  // dt <= 0
