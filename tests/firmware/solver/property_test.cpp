@@ -31,18 +31,6 @@ double cylinder_signed_distance(const Eigen::Vector3d& p_B, const Eigen::Matrix3
   return d.cwiseMax(0.0).norm() + std::min(d.maxCoeff(), 0.0);
 }
 
-template <class Arm, class Q>
-Eigen::Matrix<double, 3, Arm::Spheres::kSpheres> centres_at(const Q& q) {
-  using Chain = typename Arm::Chain;
-  Eigen::Matrix<double, Chain::kDof, 1> qd;
-  for (int i = 0; i < Chain::kDof; ++i) qd[i] = static_cast<double>(q[i]);
-  typename Chain::template Frames<double> f;
-  Chain::link_frames(qd, f);
-  Eigen::Matrix<double, 3, Arm::Spheres::kSpheres> c;
-  Arm::Spheres::centres(f, c);
-  return c;
-}
-
 TYPED_TEST(Property, RandomScenes) {
   using Arm = TypeParam;
   using S = typename Arm::S;
@@ -62,7 +50,7 @@ TYPED_TEST(Property, RandomScenes) {
     if (rng.uniform() < 0.3) target.mode = cfik::TaskMode::position;
     const double dts[3] = {0.002, 0.01, 0.05};
     const S dt = static_cast<S>(dts[static_cast<int>(rng.uniform(0, 3 - 1e-9))]);
-    const auto c0 = centres_at<Arm>(q_now);
+    const auto c0 = centres_of<Arm>(q_now);
     cfik::Scene<S> scene;
     const int n_spheres = static_cast<int>(rng.uniform(0, 7));
     for (int k = 0; k < n_spheres; ++k) {
@@ -131,8 +119,8 @@ TYPED_TEST(Property, RandomScenes) {
       // 1-Lipschitz in the relative path length, so a sampled minimum is at most
       // |relative displacement| / (2 N) above the true one.
       ++evading_checked;
-      const auto cs = centres_at<Arm>(q_now);
-      const auto ce = centres_at<Arm>(q_cmd);
+      const auto cs = centres_of<Arm>(q_now);
+      const auto ce = centres_of<Arm>(q_cmd);
       const int N = 400;
       const double dtd = static_cast<double>(dt);
       // The solver compares gaps in S with a tolerance of 64 epsilon (7.6e-6 m in float) on top
@@ -171,8 +159,8 @@ TYPED_TEST(Property, RandomScenes) {
     // that segment by about L dq^2 / 8 mid-step; docs/solver.md: cover it with margin_m.)
     const double dtd = static_cast<double>(dt);
     const double tol = sizeof(S) == 8 ? 1e-9 : 2e-6;
-    const auto cs = centres_at<Arm>(q_now);
-    const auto ce = centres_at<Arm>(q_cmd);
+    const auto cs = centres_of<Arm>(q_now);
+    const auto ce = centres_of<Arm>(q_cmd);
     for (int j = 0; j <= 40; ++j) {
       const double s = j / 40.0;
       const Eigen::Matrix<double, 3, M> c = cs + s * (ce - cs);

@@ -78,12 +78,7 @@ void run_section52_into(cfik::SolverParams<typename Arm::S> p, int& steps_out) {
   int steps = 0;
   typename Sv::Previous prev;  // none before the first step
   for (; steps < 800 && last != cfik::Status::converged; ++steps) {  // at most 8 s
-    cfik::Scene<S> scene;
-    cfik::SphereObstacle<S> o;
-    o.p_B = p_A.cast<S>();
-    o.v_B = v_A.cast<S>();
-    o.radius_m = static_cast<S>(r_A);
-    ASSERT_EQ(scene.add_sphere(o), cfik::AddResult::ok);
+    const auto scene = one_sphere_scene<S>(p_A, v_A, r_A);
     typename Sv::JointVector q_cmd;
     const auto r = solver.track(target, q, scene, static_cast<S>(dt), prev, q_cmd);
     // No predicted collision at any step: the command is collision-free.
@@ -132,12 +127,13 @@ TYPED_TEST(Section52, LyapunovFunctionDecreasesToTheTolerance) {
   EXPECT_GT(steps, 0);
 }
 
-// The warm start's settings: each must converge with V monotone. Not beta 1 at 8 + 8
-// iterations: the undamped warm start carries the previous step's null-space motion on and
-// stalls here (V 0.014 after 800 steps, docs/solver.md "Warm start").
+// The warm start's other settings (the default, always with beta 0.75, is the test above): each
+// must converge with V monotone. Not beta 1 at 8 + 8 iterations: the undamped warm start carries
+// the previous step's null-space motion on and stalls here (V 0.014 after 800 steps,
+// docs/solver.md "Warm start").
 TYPED_TEST(Section52, ConvergesWithTheWarmStartSettings) {
   using S = typename TypeParam::S;
-  for (const auto policy : {cfik::WarmStart::off, cfik::WarmStart::always, cfik::WarmStart::after_miss}) {
+  for (const auto policy : {cfik::WarmStart::off, cfik::WarmStart::after_miss}) {
     cfik::SolverParams<S> p;
     p.track_warm_start = policy;
     p.track_warm_beta = S(0.75);

@@ -13,6 +13,8 @@
 
 #include "cfik/model/baxter_right.hpp"
 #include "cfik/model/iiwa7.hpp"
+#include "cfik/scene.hpp"
+#include "cfik/solver/constraints.hpp"
 #include "cfik/solver/rng.hpp"
 #include "cfik/solver/solver.hpp"
 
@@ -165,6 +167,41 @@ Eigen::Matrix<double, 3, Arm::Spheres::kSpheres> centres_of(const Q& q) {
   Eigen::Matrix<double, 3, Arm::Spheres::kSpheres> c;
   Arm::Spheres::centres(f, c);
   return c;
+}
+
+/// Every joint of q_cmd inside the position limits and within vmax dt of q_now.
+template <class Q, class Chain>
+void expect_step_ok(const Q& q_now, const Q& q_cmd, double dt) {
+  for (int i = 0; i < Chain::kDof; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    EXPECT_LE(std::abs(static_cast<double>(q_cmd[i]) - static_cast<double>(q_now[i])), Chain::kVMax[k] * static_cast<double>(static_cast<typename Q::Scalar>(dt)) + 1e-12);
+    EXPECT_GE(static_cast<double>(q_cmd[i]), Chain::kQMin[k]);
+    EXPECT_LE(static_cast<double>(q_cmd[i]), Chain::kQMax[k]);
+  }
+}
+
+/// Worst psi of the arm at q when it holds (v_m = 0), every pair, in double.
+template <class Arm, class Q, class SceneT>
+double hold_psi(const Q& q, const SceneT& scene, double dt, double margin) {
+  using Chain = typename Arm::Chain;
+  using S = typename Arm::S;
+  cfik::ConstraintConfig<S> cfg;
+  cfg.dt_s = static_cast<S>(dt);
+  cfg.margin_m = static_cast<S>(margin);
+  Eigen::Matrix<S, Chain::kDof, 1> g;
+  return static_cast<double>(cfik::constraint_gradient<Chain, typename Arm::Spheres>(q, q, scene, cfg, g).psi_max);
+}
+
+/// A scene of one sphere obstacle at p_B moving at v_B (m, m/s) with radius r_m.
+template <typename S>
+cfik::Scene<S> one_sphere_scene(const Eigen::Vector3d& p_B, const Eigen::Vector3d& v_B, double r_m) {
+  cfik::Scene<S> scene;
+  cfik::SphereObstacle<S> o;
+  o.p_B = p_B.cast<S>();
+  o.v_B = v_B.cast<S>();
+  o.radius_m = static_cast<S>(r_m);
+  EXPECT_EQ(scene.add_sphere(o), cfik::AddResult::ok);
+  return scene;
 }
 
 /// Convergence tolerance the tests ask for: 1e-6 in double, 2e-5 in float (float FK resolves

@@ -20,16 +20,6 @@ class Track : public ::testing::Test {};
 using Arms = ::testing::Types<BaxterD, BaxterF, IiwaD, IiwaF>;
 TYPED_TEST_SUITE(Track, Arms);
 
-template <class Q, class Chain>
-void expect_step_ok(const Q& q_now, const Q& q_cmd, double dt) {
-  for (int i = 0; i < Chain::kDof; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    EXPECT_LE(std::abs(static_cast<double>(q_cmd[i]) - static_cast<double>(q_now[i])), Chain::kVMax[k] * static_cast<double>(static_cast<typename Q::Scalar>(dt)) + 1e-12);
-    EXPECT_GE(static_cast<double>(q_cmd[i]), Chain::kQMin[k]);
-    EXPECT_LE(static_cast<double>(q_cmd[i]), Chain::kQMax[k]);
-  }
-}
-
 TYPED_TEST(Track, ConvergesOverControlStepsWithinTheLimits) {
   using Arm = TypeParam;
   using S = typename Arm::S;
@@ -134,18 +124,6 @@ TYPED_TEST(Track, AtTheTargetHoldsStill) {
   EXPECT_EQ(q_cmd, q);
 }
 
-// Worst psi of the arm at q when it holds (v_m = 0), every pair, in double.
-template <class Arm, class Q, class SceneT>
-double hold_psi(const Q& q, const SceneT& scene, double dt, double margin) {
-  using Chain = typename Arm::Chain;
-  using S = typename Arm::S;
-  cfik::ConstraintConfig<S> cfg;
-  cfg.dt_s = static_cast<S>(dt);
-  cfg.margin_m = static_cast<S>(margin);
-  Eigen::Matrix<S, Chain::kDof, 1> g;
-  return static_cast<double>(cfik::constraint_gradient<Chain, typename Arm::Spheres>(q, q, scene, cfg, g).psi_max);
-}
-
 // Whether the segment p + s u, s in [0, length], comes within radius + extra of a robot sphere
 // that no joint can move away at q: every joint alone moves its centre by less than 1 mm per rad
 // (finite differences of 1e-3 rad, independent of the solver's Jacobians and speed bounds).
@@ -222,11 +200,7 @@ TYPED_TEST(Track, NearAnObstacleTheTaskStepIsShort) {
     }
     if (!others_clear) continue;
     for (const double gap : {0.01, 0.5}) {
-      cfik::Scene<S> scene;
-      cfik::SphereObstacle<S> o;
-      o.p_B = behind_tip(gap).template cast<S>();
-      o.radius_m = static_cast<S>(r_A);
-      ASSERT_EQ(scene.add_sphere(o), cfik::AddResult::ok);
+      const auto scene = one_sphere_scene<S>(behind_tip(gap), Eigen::Vector3d::Zero(), r_A);
       Q q_cmd;
       const auto r = solver.track(target, q, scene, static_cast<S>(dt), q_cmd);
       ASSERT_EQ(r.status, cfik::Status::off_target) << "gap " << gap;
@@ -277,12 +251,7 @@ TYPED_TEST(Track, ObstacleDrivingStraightAtTheArm) {
     bool predicted = false, hit = false;
     ++runs;
     for (int step = 0; step < static_cast<int>(0.9 / speed / dt); ++step) {
-      cfik::Scene<S> scene;
-      cfik::SphereObstacle<S> o;
-      o.p_B = p_A.cast<S>();
-      o.v_B = v_A.cast<S>();
-      o.radius_m = static_cast<S>(r_A);
-      ASSERT_EQ(scene.add_sphere(o), cfik::AddResult::ok);
+      const auto scene = one_sphere_scene<S>(p_A, v_A, r_A);
       typename Sv::JointVector q_cmd;
       const auto r = solver.track(target, q, scene, static_cast<S>(dt), q_cmd);
       ASSERT_NE(r.status, cfik::Status::invalid_input);

@@ -30,21 +30,14 @@ bool same_call(const R& a, const R& b) {
   return a.status == b.status && a.iterations == b.iterations;
 }
 
-// One sphere 0.25 m from the tip sphere, drifting towards it at 0.1 m/s: close enough for the
-// avoidance rows, far enough that most steps move.
+// One sphere 0.25 - 0.1 t_s m from the tip sphere of q (the current configuration, so it stays
+// near the moving arm), moving towards it at 0.1 m/s: close enough for the avoidance rows, far
+// enough that most steps move.
 template <class Arm, class Q>
-cfik::Scene<typename Arm::S> drifting_sphere(const Q& q_start, double t_s) {
-  using S = typename Arm::S;
-  const auto c = centres_of<Arm>(q_start);
-  const Eigen::Vector3d tip = c.col(Arm::Spheres::kSpheres - 1);
+cfik::Scene<typename Arm::S> drifting_sphere(const Q& q, double t_s) {
+  const Eigen::Vector3d tip = centres_of<Arm>(q).col(Arm::Spheres::kSpheres - 1);
   const Eigen::Vector3d dir = Eigen::Vector3d(0.3, -0.5, 0.8).normalized();
-  cfik::Scene<S> scene;
-  cfik::SphereObstacle<S> o;
-  o.p_B = (tip + dir * (0.25 - 0.1 * t_s)).template cast<S>();
-  o.v_B = (-dir * 0.1).template cast<S>();
-  o.radius_m = S(0.05);
-  EXPECT_EQ(scene.add_sphere(o), cfik::AddResult::ok);
-  return scene;
+  return one_sphere_scene<typename Arm::S>(tip + dir * (0.25 - 0.1 * t_s), -dir * 0.1, 0.05);
 }
 
 TYPED_TEST(WarmStart, WhenItDoesNotApplyTheCallIsUnchanged) {
@@ -195,25 +188,14 @@ TYPED_TEST(WarmStart, ObstacleDrivingAtTheArmStaysSafe) {
     const Eigen::Vector3d v_A = -dir * speed;
     typename Sv::Previous prev;
     for (int step = 0; step < static_cast<int>(0.9 / speed / dt); ++step) {
-      cfik::Scene<S> scene;
-      cfik::SphereObstacle<S> o;
-      o.p_B = p_A.cast<S>();
-      o.v_B = v_A.cast<S>();
-      o.radius_m = static_cast<S>(r_A);
-      ASSERT_EQ(scene.add_sphere(o), cfik::AddResult::ok);
+      const auto scene = one_sphere_scene<S>(p_A, v_A, r_A);
       Q q_cmd, q_cold;
       const auto r = solver.track(target, q, scene, static_cast<S>(dt), prev, q_cmd);
       const auto rc = cold.track(target, q, scene, static_cast<S>(dt), q_cold);
       differs += !(same_call(r, rc) && q_cmd == q_cold);
       ASSERT_NE(r.status, cfik::Status::invalid_input);
       ASSERT_LE(r.iterations, p.track_iterations + p.track_fallback_iterations);
-      for (int i = 0; i < Chain::kDof; ++i) {
-        const auto k = static_cast<std::size_t>(i);
-        ASSERT_LE(std::abs(static_cast<double>(q_cmd[i]) - static_cast<double>(q[i])),
-                  Chain::kVMax[k] * static_cast<double>(static_cast<S>(dt)) + 1e-12);
-        ASSERT_GE(static_cast<double>(q_cmd[i]), Chain::kQMin[k]);
-        ASSERT_LE(static_cast<double>(q_cmd[i]), Chain::kQMax[k]);
-      }
+      expect_step_ok<Q, Chain>(q, q_cmd, dt);
       const Eigen::Vector3d p_A_next = p_A + v_A * dt;
       const auto c = centres_of<Arm>(q_cmd);
       switch (r.status) {
@@ -225,12 +207,7 @@ TYPED_TEST(WarmStart, ObstacleDrivingAtTheArmStaysSafe) {
           }
           break;
         case cfik::Status::evading: {
-          cfik::ConstraintConfig<S> cfg;
-          cfg.dt_s = static_cast<S>(dt);
-          cfg.margin_m = p.margin_m;
-          Eigen::Matrix<S, Chain::kDof, 1> g;
-          const double psi_hold =
-              static_cast<double>(cfik::constraint_gradient<Chain, Spheres>(q, q, scene, cfg, g).psi_max);
+          const double psi_hold = hold_psi<Arm>(q, scene, dt, static_cast<double>(p.margin_m));
           EXPECT_GT(psi_hold, 0.0);
           EXPECT_LT(static_cast<double>(r.max_psi), psi_hold + 1e-5);
           break;
