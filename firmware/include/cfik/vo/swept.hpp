@@ -1,6 +1,6 @@
 // psi of a sphere swept along a straight line against a static convex shape (ERRATA.md, "Static
 // obstacles"); shared by sphere_box.hpp and sphere_cylinder.hpp. Formulas and derivations:
-// docs/collision.md, "Static obstacles".
+// docs/collision.md, section 2 ("Sphere vs static box and cylinder").
 #pragma once
 
 #include <Eigen/Core>

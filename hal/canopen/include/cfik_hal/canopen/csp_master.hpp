@@ -55,7 +55,8 @@ struct CspMasterOptions {
   CspJointConfig joints[kMaxJoints] = {};
   std::size_t joint_count = 0;
   /// Heartbeat consumer time (us): a node whose heartbeat is older is in timeout.
-  /// 0 disables heartbeat supervision. Also how long activate() waits for a first heartbeat.
+  /// 0 disables heartbeat supervision. A node that has sent none since activate() is in
+  /// timeout this long after it (activate() itself does not wait).
   std::uint32_t heartbeat_timeout_us = 0;
   /// Consecutive cycles without a TPDO before a joint is in timeout (>= 1); fewer missing
   /// cycles report stale (retry).
