@@ -192,6 +192,35 @@ double hold_psi(const Q& q, const SceneT& scene, double dt, double margin) {
   return static_cast<double>(cfik::constraint_gradient<Chain, typename Arm::Spheres>(q, q, scene, cfg, g).psi_max);
 }
 
+/// The status invariants of one track step against a single moving sphere of radius r_A that is
+/// at p_A_next at the end of the step: converged / off_target leave no overlap there (c_cmd: the
+/// sphere centres at q_cmd, centres_of), evading lowers the worst psi below holding's (psi_hold,
+/// hold_psi at q_now), hold returns q_now; any other status fails. Fatal failures return from
+/// here only: call it under ASSERT_NO_FATAL_FAILURE.
+template <class Arm, class Q>
+void expect_single_sphere_step(const cfik::SolveResult<typename Arm::S>& r, const Q& q_now, const Q& q_cmd,
+                               const Eigen::Matrix<double, 3, Arm::Spheres::kSpheres>& c_cmd,
+                               const Eigen::Vector3d& p_A_next, double r_A, double psi_hold) {
+  using Spheres = typename Arm::Spheres;
+  switch (r.status) {
+    case cfik::Status::converged:
+    case cfik::Status::off_target:
+      for (int k = 0; k < Spheres::kSpheres; ++k) {
+        ASSERT_GT((c_cmd.col(k) - p_A_next).norm(), Spheres::kRadius[std::size_t(k)] + r_A) << "sphere " << k;
+      }
+      break;
+    case cfik::Status::evading:
+      EXPECT_GT(psi_hold, 0.0);
+      EXPECT_LT(static_cast<double>(r.max_psi), psi_hold + 1e-5);
+      break;
+    case cfik::Status::hold:
+      EXPECT_EQ(q_cmd, q_now);
+      break;
+    default:
+      ADD_FAILURE() << cfik::to_string(r.status);
+  }
+}
+
 /// A scene of one sphere obstacle at p_B moving at v_B (m, m/s) with radius r_m.
 template <typename S>
 cfik::Scene<S> one_sphere_scene(const Eigen::Vector3d& p_B, const Eigen::Vector3d& v_B, double r_m) {

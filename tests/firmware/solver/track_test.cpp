@@ -263,24 +263,8 @@ TYPED_TEST(Track, ObstacleDrivingStraightAtTheArm) {
       }
       const Eigen::Vector3d p_A_next = p_A + v_A * dt;
       const auto c = centres_of<Arm>(q_cmd);
-      switch (r.status) {
-        case cfik::Status::converged:
-        case cfik::Status::off_target:
-          for (int k = 0; k < Spheres::kSpheres; ++k) {
-            ASSERT_GT((c.col(k) - p_A_next).norm(), Spheres::kRadius[std::size_t(k)] + r_A) << "step " << step;
-          }
-          break;
-        case cfik::Status::evading:
-          ++evading_seen;
-          EXPECT_GT(psi_hold, 0.0);
-          EXPECT_LT(static_cast<double>(r.max_psi), psi_hold + 1e-5);
-          break;
-        case cfik::Status::hold:
-          EXPECT_EQ(q_cmd, q);
-          break;
-        default:
-          ADD_FAILURE() << cfik::to_string(r.status);
-      }
+      ASSERT_NO_FATAL_FAILURE(expect_single_sphere_step<Arm>(r, q, q_cmd, c, p_A_next, r_A, psi_hold)) << "step " << step;
+      if (r.status == cfik::Status::evading) ++evading_seen;
       for (int k = 0; k < Spheres::kSpheres; ++k) {
         if ((c.col(k) - p_A_next).norm() <= Spheres::kRadius[std::size_t(k)] + r_A) hit = true;
       }

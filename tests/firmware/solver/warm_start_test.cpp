@@ -197,27 +197,11 @@ TYPED_TEST(WarmStart, ObstacleDrivingAtTheArmStaysSafe) {
       ASSERT_LE(r.iterations, p.track_iterations + p.track_fallback_iterations);
       expect_step_ok<Q, Chain>(q, q_cmd, dt);
       const Eigen::Vector3d p_A_next = p_A + v_A * dt;
-      const auto c = centres_of<Arm>(q_cmd);
-      switch (r.status) {
-        case cfik::Status::converged:
-        case cfik::Status::off_target:
-          for (int k = 0; k < Spheres::kSpheres; ++k) {
-            ASSERT_GT((c.col(k) - p_A_next).norm(), Spheres::kRadius[std::size_t(k)] + r_A)
-                << "run " << run << " step " << step;
-          }
-          break;
-        case cfik::Status::evading: {
-          const double psi_hold = hold_psi<Arm>(q, scene, dt, static_cast<double>(p.margin_m));
-          EXPECT_GT(psi_hold, 0.0);
-          EXPECT_LT(static_cast<double>(r.max_psi), psi_hold + 1e-5);
-          break;
-        }
-        case cfik::Status::hold:
-          EXPECT_EQ(q_cmd, q);
-          break;
-        default:
-          ADD_FAILURE() << cfik::to_string(r.status);
-      }
+      const double psi_hold =
+          r.status == cfik::Status::evading ? hold_psi<Arm>(q, scene, dt, static_cast<double>(p.margin_m)) : 0.0;
+      ASSERT_NO_FATAL_FAILURE(
+          expect_single_sphere_step<Arm>(r, q, q_cmd, centres_of<Arm>(q_cmd), p_A_next, r_A, psi_hold))
+          << "run " << run << " step " << step;
       prev.q_now = q;
       prev.q_cmd = q_cmd;
       prev.status = r.status;
