@@ -60,6 +60,7 @@ void CspMaster::reset_runtime() noexcept {
     missed_cycles_[j] = 0;
     have_position_[j] = false;
     prev_position_[j] = 0;
+    prev_position_us_[j] = 0;
     velocity_rad_s_[j] = 0.0;
     protocol_error_[j] = false;
     emcy_latched_[j] = false;
@@ -75,6 +76,7 @@ void CspMaster::reset_runtime() noexcept {
   good_cycles_since_bus_error_ = 0;
   any_unhealthy_ = true;
   sync_sent_ = false;
+  sync_due_ = false;
   activation_time_known_ = false;
   sync_counter_ = 0;
 }
@@ -206,14 +208,18 @@ void CspMaster::evaluate(std::size_t j, std::uint64_t now_us, JointState* st) no
   const bool fresh = tpdos_this_cycle_[j] > 0;
 
   if (fresh) {
-    if (have_position_[j] && dt_s_ > 0.0) {
+    // Over the time since the previous fresh position: after lost TPDOs that is several periods.
+    const double span_s =
+        have_position_[j] && now_us > prev_position_us_[j] ? static_cast<double>(now_us - prev_position_us_[j]) * 1e-6 : dt_s_;
+    if (have_position_[j] && span_s > 0.0) {
       const double dcounts = static_cast<double>(static_cast<std::int64_t>(d.position_actual) - prev_position_[j]);
-      velocity_rad_s_[j] = static_cast<double>(cfg.scaling.direction) * dcounts / cfg.scaling.counts_per_rad / dt_s_;
+      velocity_rad_s_[j] = static_cast<double>(cfg.scaling.direction) * dcounts / cfg.scaling.counts_per_rad / span_s;
     }
     prev_position_[j] = d.position_actual;
+    prev_position_us_[j] = now_us;
     have_position_[j] = true;
   }
-  if (sync_sent_) missed_cycles_[j] = fresh ? 0 : missed_cycles_[j] + 1;
+  if (sync_due_) missed_cycles_[j] = fresh ? 0 : missed_cycles_[j] + 1;
 
   double q = 0.0;
   if (have_position_[j]) (void)counts_to_radians(cfg.scaling, d.position_actual, &q);
@@ -301,6 +307,7 @@ Result CspMaster::on_read(std::uint64_t now_us, JointState* states) {
   }
   any_unhealthy_ = unhealthy;
   sync_sent_ = false;
+  sync_due_ = false;
   return r;
 }
 
@@ -328,8 +335,13 @@ Result CspMaster::on_write(std::uint64_t, const JointCommand* commands) {
     if (nmt_start_pending_[j]) {
       if (send_nmt(NmtCommand::start, cfg.node_id)) nmt_start_pending_[j] = false;
     }
-    // The target: a new one only when every joint is healthy; otherwise the hold position.
-    std::int32_t target = hold_target_[j];
+    // Nothing to say before the drive's first TPDO: its state and position are unknown, and an
+    // RPDO would carry a made-up controlword and target (0x0000 and 0 counts).
+    if (!have_position_[j]) continue;
+    // The target: a new one only when every joint is healthy; otherwise the hold position, which
+    // is where the drive stands until it has been sent a live target (a drive found enabled, e.g.
+    // after a restart of the master, while another joint is not ready yet).
+    std::int32_t target = target_live_[j] ? hold_target_[j] : d.position_actual;
     bool holding = true;
     const bool following = d.state == Cia402State::operation_enabled && have_position_[j];
     if (!following) {
@@ -344,8 +356,6 @@ Result CspMaster::on_write(std::uint64_t, const JointCommand* commands) {
         holding = false;
       }
     }
-    hold_target_[j] = target;
-    target_live_[j] = following;
 
     // The controlword: walk the state machine toward operation enabled; quick stop (11) a drive
     // whose feedback or heartbeat is lost.
@@ -362,6 +372,8 @@ Result CspMaster::on_write(std::uint64_t, const JointCommand* commands) {
       d.last_controlword = step.controlword;
       d.last_target = target;
       d.holding = holding;
+      hold_target_[j] = target;
+      target_live_[j] = following;
     } else {
       r = worst(r, Result::retry);
     }
@@ -374,6 +386,7 @@ Result CspMaster::on_write(std::uint64_t, const JointCommand* commands) {
   } else {
     cs = encode_sync(&sync);
   }
+  sync_due_ = true;
   if (cs == CodecStatus::ok && send(sync)) {
     ++counters_.syncs_sent;
     sync_sent_ = true;

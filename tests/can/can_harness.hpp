@@ -14,10 +14,33 @@ namespace cfik::test {
 
 namespace co = hal::canopen;
 
+/// The master's transport: endpoint 0 of the memory bus, with a gate that makes sends return
+/// would_block (a full tx queue: SocketCAN's ENOBUFS / EAGAIN) while `block_sends` is set: every
+/// send, or only those of one COB-ID.
+class GatedTransport final : public hal::CanTransport {
+ public:
+  explicit GatedTransport(hal::CanTransport& inner) : inner_(inner) {}
+  bool block_sends = false;
+  std::uint32_t block_id = 0;  ///< when not 0: only frames with this COB-ID are refused
+  std::uint64_t blocked = 0;   ///< sends refused so far
+  hal::SendStatus send(const hal::CanFrame& frame) override {
+    if (block_sends && (block_id == 0 || frame.id == block_id)) {
+      ++blocked;
+      return hal::SendStatus::would_block;
+    }
+    return inner_.send(frame);
+  }
+  hal::ReceiveStatus receive(hal::CanFrame* out) override { return inner_.receive(out); }
+
+ private:
+  hal::CanTransport& inner_;
+};
+
 struct Harness {
   static constexpr std::uint32_t kPeriodUs = 10000;
   std::size_t n;
   hal::MemoryBus bus{3, 1024};
+  GatedTransport gate{*bus.endpoint(0)};
   co::CspMasterOptions options{};
   std::unique_ptr<co::CspMaster> master;
   std::unique_ptr<drive_sim::DriveSim> sim;
@@ -54,7 +77,7 @@ struct Harness {
     so.heartbeat_period_us = 20000;
     so.nominal_sync_period_us = kPeriodUs;
     sim = std::make_unique<drive_sim::DriveSim>(*bus.endpoint(1), nodes, so);
-    master = std::make_unique<co::CspMaster>(*bus.endpoint(0), options);
+    master = std::make_unique<co::CspMaster>(gate, options);
     sim->start(0);
   }
 

@@ -3,8 +3,12 @@
 // -fsanitize=fuzzer,address,undefined directly on the hal sources (tests/can/CMakeLists.txt).
 // Invariants checked on every cycle (abort = a finding):
 // - read() fills every state with a defined health and a finite position;
-// - every target the master sends is the commanded position or a position the drive reported
-//   (garbage never invents a target), and never outside the joint limits' counts when new.
+// - no RPDO goes to a node before a well-formed TPDO of that node has been seen;
+// - every target the master sends a node is this cycle's command for it (clamped into the
+//   joint's limits), the last target it sent that node (a hold), or a position that node
+//   reported: garbage never invents a target, and a new one is never outside the limits;
+// - on a cycle whose read() was not ok, no node gets this cycle's command: only a hold or a
+//   reported position (the command moves every cycle, so a missing hold shows).
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -12,6 +16,7 @@
 
 #include "cfik_hal/canopen/csp_master.hpp"
 #include "cfik_hal/canopen/pdo.hpp"
+#include "cfik_hal/canopen/units.hpp"
 
 namespace {
 
@@ -25,9 +30,15 @@ class FuzzTransport final : public CanTransport {
   const std::uint8_t* data = nullptr;
   std::size_t size = 0;
   std::size_t frames_this_read = 0;
-  std::int32_t reported[512] = {};
-  std::size_t reported_n = 0;
-  std::int32_t commanded = 0;
+  // Per node (index = node id - 1): the positions its well-formed TPDOs reported, the last
+  // target sent to it, and this cycle's command in counts (has_command false: not convertible).
+  std::int32_t reported[kJoints][512] = {};
+  std::size_t reported_n[kJoints] = {};
+  bool sent_before[kJoints] = {};
+  std::int32_t last_sent[kJoints] = {};
+  std::int32_t commanded[kJoints] = {};
+  bool has_command[kJoints] = {};
+  bool read_ok = false;
 
   SendStatus send(const CanFrame& f) override {
     if (!valid_for_send(f)) std::abort();
@@ -35,9 +46,15 @@ class FuzzTransport final : public CanTransport {
     if (c.kind == co::CobKind::rpdo) {
       co::CspCommand cmd;
       if (co::decode_rpdo(f, c.pdo, c.node, &cmd) != co::CodecStatus::ok) std::abort();
-      bool known = cmd.target_position == commanded || cmd.target_position == 0;
-      for (std::size_t i = 0; i < reported_n && !known; ++i) known = reported[i] == cmd.target_position;
-      if (!known) std::abort();
+      if (c.node < 1 || c.node > kJoints) std::abort();  // not one of ours
+      const std::size_t j = c.node - 1u;
+      if (reported_n[j] == 0) std::abort();  // before any TPDO of that node
+      const std::int32_t t = cmd.target_position;
+      bool known = sent_before[j] && t == last_sent[j];
+      for (std::size_t i = 0; i < reported_n[j] && !known; ++i) known = reported[j][i] == t;
+      if (!known && !(read_ok && has_command[j] && t == commanded[j])) std::abort();
+      sent_before[j] = true;
+      last_sent[j] = t;
     }
     return SendStatus::ok;
   }
@@ -63,9 +80,9 @@ class FuzzTransport final : public CanTransport {
     // Remember positions of well-formed TPDOs: the master may legitimately hold there.
     const co::CobId c = co::classify_cob_id(f.id);
     co::CspFeedback fb;
-    if (c.kind == co::CobKind::tpdo && co::decode_tpdo(f, c.pdo, c.node, &fb) == co::CodecStatus::ok &&
-        reported_n < 512) {
-      reported[reported_n++] = fb.position_actual;
+    if (c.kind == co::CobKind::tpdo && c.node >= 1 && c.node <= kJoints &&
+        co::decode_tpdo(f, c.pdo, c.node, &fb) == co::CodecStatus::ok && reported_n[c.node - 1u] < 512) {
+      reported[c.node - 1u][reported_n[c.node - 1u]++] = fb.position_actual;
     }
     *out = f;
     return ReceiveStatus::frame;
@@ -101,13 +118,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (int cycle = 0; cycle < 64 && t.size >= 4; ++cycle) {
     t.frames_this_read = 0;
     now += 10000;
-    (void)m.read(now, st, kJoints);
+    t.read_ok = m.read(now, st, kJoints) == Result::ok;
     for (std::size_t j = 0; j < kJoints; ++j) {
       if (static_cast<unsigned>(st[j].health) > static_cast<unsigned>(JointHealth::bus_error)) std::abort();
       if (!std::isfinite(st[j].position_rad)) std::abort();
-      cmd[j].position_rad = 0.0;
+      // A command that moves every cycle and now and then leaves the +-3 rad limits (clamped).
+      cmd[j].position_rad = 3.5 * std::sin(0.37 * static_cast<double>(cycle + 1) + static_cast<double>(j));
+      const double q = cmd[j].position_rad < o.joints[j].min_position_rad
+                           ? o.joints[j].min_position_rad
+                           : (cmd[j].position_rad > o.joints[j].max_position_rad ? o.joints[j].max_position_rad
+                                                                                 : cmd[j].position_rad);
+      t.has_command[j] = co::radians_to_counts(o.joints[j].scaling, q, &t.commanded[j]) == co::UnitStatus::ok;
     }
-    t.commanded = 2147480000;  // joint 2 at 0 rad (its zero offset); joints 0 and 1 at 0 rad = 0 counts
     (void)m.write(now, cmd, kJoints);
   }
   return 0;

@@ -150,6 +150,30 @@ TEST(CspFaults, TpdoTimeoutReportsJointQuickStopsItAndRecovers) {
   EXPECT_EQ(h.sim->node(1).state, co::Cia402State::operation_enabled);
 }
 
+// The same timeout, from a drive that still receives (its TPDOs are late, not its ears): the
+// quick stop reaches it (transition 11), and the recovery walks it back from quick stop active
+// (12 -> 2 -> 3 -> 4). TpdoTimeoutReportsJointQuickStopsItAndRecovers cannot show that part:
+// a silent drive ignores RPDOs too, so it never leaves operation enabled.
+TEST(CspFaults, TpdoTimeoutQuickStopsADriveThatStillListensAndItRecovers) {
+  Harness h(3, /*hb*/ 0, /*tpdo timeout*/ 3);
+  bring_up(h);
+  h.sim->apply(fault(11, FaultKind::late_pdo, true, 10));
+  bool timed_out = false;
+  for (int k = 0; k < 8 && !timed_out; ++k) {
+    h.step();
+    timed_out = h.states[1].health == JointHealth::timeout;
+  }
+  ASSERT_TRUE(timed_out);
+  h.step();  // the quick stop of the timed-out cycle's write arrives at the next SYNC
+  EXPECT_GE(h.master->counters().quick_stops_sent, 1u);
+  EXPECT_EQ(h.sim->node(1).state, co::Cia402State::quick_stop_active) << "transition 11 at the drive";
+  EXPECT_EQ(h.sim->node(0).state, co::Cia402State::operation_enabled) << "the other drives are only held";
+  h.sim->apply(fault(11, FaultKind::late_pdo, false));
+  h.command_measured();
+  ASSERT_TRUE(h.run_until_ok(30));
+  EXPECT_EQ(h.sim->node(1).state, co::Cia402State::operation_enabled);
+}
+
 TEST(CspFaults, HeartbeatTimeoutIsATimeoutWithTheHeartbeatCode) {
   Harness h(3, /*hb*/ 50000, /*tpdo timeout*/ 1000);
   bring_up(h);
@@ -342,12 +366,16 @@ TEST(CspFaults, GarbageFromTheDrivesNeverCrashesAndNeverMovesAJoint) {
 }
 
 TEST(CspFaults, RandomFramesInjectedNeverChangeTheTargets) {
+  // The loop keeps asking for motion (a ramp of 1 mrad = 10 counts per cycle), so a cycle that
+  // holds and one that follows send different targets: every cycle whose read was not ok must
+  // repeat the last target, every ok one must send a new one.
   Harness h;
   bring_up(h);
   h.command_measured();
-  std::vector<std::int32_t> targets(h.n);
   h.step();
-  for (std::size_t j = 0; j < h.n; ++j) targets[j] = h.master->diagnostics(j).last_target;
+  std::vector<double> base(h.n);
+  for (std::size_t j = 0; j < h.n; ++j) base[j] = h.commands[j].position_rad;
+  int held = 0, followed = 0, cycle = 0;
   std::mt19937 rng(7);
   for (int i = 0; i < 2000; ++i) {
     hal::CanFrame f;
@@ -360,10 +388,27 @@ TEST(CspFaults, RandomFramesInjectedNeverChangeTheTargets) {
     if (co::classify_cob_id(f.id).kind == co::CobKind::tpdo && f.len == 6) f.data[0] = 0x01, f.data[1] = 0;
     ASSERT_EQ(h.bus.endpoint(2)->send(f), hal::SendStatus::ok);
     if (i % 10 == 9) {
-      h.step();
-      for (std::size_t j = 0; j < h.n; ++j) EXPECT_EQ(h.master->diagnostics(j).last_target, targets[j]);
+      std::vector<std::int32_t> before(h.n);
+      for (std::size_t j = 0; j < h.n; ++j) before[j] = h.master->diagnostics(j).last_target;
+      ++cycle;
+      for (std::size_t j = 0; j < h.n; ++j) h.commands[j].position_rad = base[j] + 0.001 * cycle;
+      const Result r = h.step();
+      for (std::size_t j = 0; j < h.n; ++j) {
+        const std::int32_t t = h.master->diagnostics(j).last_target;
+        if (r != Result::ok) {
+          EXPECT_EQ(t, before[j]) << "cycle " << cycle << " joint " << j << ": read " << hal::to_string(r);
+        } else {
+          EXPECT_NE(t, before[j]) << "cycle " << cycle << " joint " << j;
+        }
+      }
+      if (r != Result::ok) ++held; else ++followed;
     }
   }
+  // Both kinds of cycle happened, so both checks above were exercised.
+  EXPECT_GT(held, 0);
+  EXPECT_GT(followed, 0);
+  RecordProperty("held_cycles", held);
+  RecordProperty("followed_cycles", followed);
 }
 
 // The master's own step limit: a controller that commands a jump gets a ramp of at most
@@ -372,7 +417,7 @@ TEST(CspFaults, RandomFramesInjectedNeverChangeTheTargets) {
 TEST(CspSafety, TargetJumpsAreLimitedPerCycle) {
   Harness h;
   for (std::size_t j = 0; j < h.n; ++j) h.options.joints[j].max_target_step_rad = 0.02;
-  h.master = std::make_unique<co::CspMaster>(*h.bus.endpoint(0), h.options);
+  h.master = std::make_unique<co::CspMaster>(h.gate, h.options);
   // bring_up's first enabled cycles carry the default command 0 rad while the drives stand at
   // 0.1 j rad: those are limited too (counted); the test counts from after it.
   bring_up(h);
@@ -408,6 +453,128 @@ TEST(CspSafety, TargetJumpsAreLimitedPerCycle) {
   EXPECT_NEAR(h.states[0].position_rad, goal0, 1e-4);
   EXPECT_NEAR(h.states[1].position_rad, goal1, 1e-4);
   EXPECT_EQ(h.master->counters().targets_step_limited - limited_before, 98u);
+}
+
+// A full tx queue (send() == would_block) for one drive's RPDO while the SYNC still goes out:
+// the drive keeps its old target and reports normally, so the master must not treat the targets
+// it could not send as the base of its step limit, or the first RPDO that gets through jumps by
+// every blocked cycle's step at once.
+TEST(CspSafety, AnRpdoThatCannotBeSentDoesNotMoveTheStepLimitBase) {
+  Harness h;
+  for (std::size_t j = 0; j < h.n; ++j) h.options.joints[j].max_target_step_rad = 0.02;
+  h.master = std::make_unique<co::CspMaster>(h.gate, h.options);
+  bring_up(h);
+  const std::int32_t max_counts = 201;  // ceil(0.02 * 10000) + 1
+  h.command_measured();
+  h.commands[0].position_rad += 1.0;  // a jump: the master ramps it
+  for (int k = 0; k < 3; ++k) ASSERT_EQ(h.step(), Result::ok);
+  const std::int32_t received_before = h.sim->node(0).received_target;
+  h.gate.block_id = co::rpdo_cob_id(1, h.options.joints[0].node_id);
+  h.gate.block_sends = true;
+  for (int k = 0; k < 5; ++k) EXPECT_EQ(h.step(), Result::ok) << "the drive still answers every SYNC";
+  EXPECT_EQ(h.sim->node(0).received_target, received_before);  // the drive got nothing new
+  EXPECT_GE(h.gate.blocked, 5u);
+  h.gate.block_sends = false;
+  ASSERT_EQ(h.step(), Result::ok);
+  EXPECT_LE(std::abs(h.sim->node(0).received_target - received_before), max_counts)
+      << "the first RPDO after the blocked ones";
+}
+
+// Every send blocked, the SYNC too: no TPDO comes back. The drives' own heartbeats go on, so
+// only the missed TPDOs tell: stale, then timeout, exactly as when the drive goes quiet.
+TEST(CspFaults, ASyncThatCannotBeSentCountsAsAMissedCycle) {
+  Harness h(3, /*hb*/ 50000, /*tpdo timeout*/ 3);
+  bring_up(h);
+  h.command_measured();
+  h.gate.block_sends = true;
+  EXPECT_EQ(h.step(), Result::ok) << "the TPDOs answering the last SYNC sent were on the bus";
+  EXPECT_EQ(h.step(), Result::retry);
+  for (const auto& s : h.states) EXPECT_EQ(s.health, JointHealth::stale);
+  h.step();
+  EXPECT_EQ(h.step(), Result::error);
+  for (const auto& s : h.states) EXPECT_EQ(s.health, JointHealth::timeout);
+  h.gate.block_sends = false;
+  h.command_measured();
+  ASSERT_TRUE(h.run_until_ok(30));
+}
+
+// A lost TPDO: the next velocity is the motion since the last position over the time since it,
+// not over one period (which would report twice the speed).
+TEST(CspFaults, VelocityAfterAMissedTpdoSpansTheTimeSinceTheLastPosition) {
+  Harness h(1, /*hb*/ 0, /*tpdo timeout*/ 5, /*lag_s*/ 0.2);
+  bring_up(h);
+  h.command_measured();
+  h.commands[0].position_rad += 0.5;  // the lagged drive moves smoothly toward it
+  for (int k = 0; k < 5; ++k) ASSERT_EQ(h.step(), Result::ok);
+  h.gate.block_sends = true;  // this cycle's SYNC does not go out: no TPDO next cycle
+  ASSERT_EQ(h.step(), Result::ok);  // its read still had the TPDO of the last SYNC sent
+  const double q_before = h.states[0].position_rad;
+  h.gate.block_sends = false;
+  EXPECT_EQ(h.step(), Result::retry);  // stale
+  EXPECT_EQ(h.states[0].health, JointHealth::stale);
+  ASSERT_EQ(h.step(), Result::ok);
+  const double q_after = h.states[0].position_rad;
+  // Two periods lie between the two positions.
+  const double expected = (q_after - q_before) / (2.0 * Harness::kPeriodUs * 1e-6);
+  ASSERT_GT(std::abs(q_after - q_before), 1e-3);  // really moving
+  EXPECT_NEAR(h.states[0].velocity_rad_s, expected, 1e-9 + 1e-6 * std::abs(expected));
+}
+
+// Before a drive's first TPDO its state and position are unknown: no RPDO for it (it would carry
+// controlword 0x0000, disable voltage, and a target of 0 counts). The SYNC goes out.
+TEST(CspBringUp, NoRpdoBeforeTheDrivesFirstTpdo) {
+  Harness h;
+  ASSERT_TRUE(h.configure_and_activate());
+  h.spied.clear();
+  hal::CanFrame f;
+  while (h.bus.endpoint(2)->receive(&f) == hal::ReceiveStatus::frame) {
+  }
+  h.step();  // the first read saw no TPDO
+  int syncs = 0, rpdos = 0;
+  for (const auto& fr : h.spied) {
+    if (fr.id == co::cob::kSync) ++syncs;
+    if (co::classify_cob_id(fr.id).kind == co::CobKind::rpdo) ++rpdos;
+  }
+  EXPECT_EQ(syncs, 1);
+  EXPECT_EQ(rpdos, 0);
+  h.step();  // the TPDOs answering that SYNC have arrived: every drive gets its RPDO
+  rpdos = 0;
+  for (const auto& fr : h.spied) {
+    if (co::classify_cob_id(fr.id).kind != co::CobKind::rpdo) continue;
+    ++rpdos;
+    co::CspCommand c;
+    const co::CobId id = co::classify_cob_id(fr.id);
+    ASSERT_EQ(co::decode_rpdo(fr, id.pdo, id.node, &c), co::CodecStatus::ok);
+    const std::size_t j = static_cast<std::size_t>(id.node - 10);
+    ASSERT_LT(j, h.n);
+    EXPECT_EQ(c.target_position, static_cast<std::int32_t>(h.sim->node(j).position_counts)) << "joint " << j;
+  }
+  EXPECT_EQ(rpdos, static_cast<int>(h.n));
+}
+
+// The master restarts while the drives stay enabled, and one drive is not answering yet: the
+// enabled ones must be held where they stand (their actual position), not at the new master's
+// empty hold target (0 counts, a jump). Found by the fuzz target's per-node target check.
+TEST(CspSafety, ADriveFoundEnabledIsHeldWhereItStandsWhileAnotherIsNotReady) {
+  Harness h;
+  bring_up(h);
+  for (std::size_t j = 0; j < h.n; ++j) ASSERT_EQ(h.sim->node(j).state, co::Cia402State::operation_enabled);
+  h.sim->apply(fault(12, FaultKind::silent, true));  // joint 2 says nothing from now on
+  hal::CanFrame f;  // the old master's unread frames (the TPDOs of its last SYNC) go with it
+  while (h.bus.endpoint(0)->receive(&f) == hal::ReceiveStatus::frame) {
+  }
+  h.master = std::make_unique<co::CspMaster>(h.gate, h.options);
+  ASSERT_TRUE(h.configure_and_activate());
+  h.command_measured();  // not used while holding; any command would do
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_NE(h.step(), Result::ok);  // joint 2 never reports: not ready
+    for (std::size_t j = 0; j < 2; ++j) {
+      const auto& node = h.sim->node(j);
+      EXPECT_EQ(node.state, co::Cia402State::operation_enabled) << "joint " << j;
+      EXPECT_EQ(node.received_target, static_cast<std::int32_t>(node.position_counts)) << "cycle " << k << " joint " << j;
+      EXPECT_NE(node.received_target, 0) << "cycle " << k << " joint " << j;
+    }
+  }
 }
 
 TEST(CspSafety, AStepLimitThatIsNotFiniteMakesTheOptionsInvalid) {

@@ -1,6 +1,7 @@
 // cfik::ControlLoop and cfik::run_fixed_rate (docs/control-loop.md): a reachable target on a
-// LoopbackBus, bus faults, invalid targets, measurements just beyond a limit or non-finite,
-// overruns, absolute deadlines, and avoidance on / off against a sphere in the path.
+// LoopbackBus, bus faults, invalid targets, measurements just or far beyond a limit or
+// non-finite, writes the bus refuses, an inactive bus, overruns, absolute deadlines, and
+// avoidance on / off against a sphere in the path.
 //
 // Expected values come from the HAL's documented behaviour (the loopback's one-cycle delay and
 // fault semantics, SimulatedClock) and from the generated FK / sphere centres evaluated at the
@@ -113,11 +114,12 @@ bool inside_limits(const Q& q) {
   return true;
 }
 
-/// Every joint of the command within v_max * dt of the measurement it was computed from.
-bool within_velocity_limits(const Q& q_cmd, const Q& q_meas) {
+/// Every joint of the command within v_max * dt (+ extra_rad) of the position the bus reported
+/// (the test's own record of it, not the loop's report).
+bool within_velocity_limits(const Q& q_cmd, const Q& q_read, double extra_rad = 0.0) {
   for (int j = 0; j < kDof; ++j) {
     const auto u = static_cast<std::size_t>(j);
-    if (!(std::abs(q_cmd[j] - q_meas[j]) <= Chain::kVMax[u] * kDt_s + kStepTol_rad)) return false;
+    if (!(std::abs(q_cmd[j] - q_read[j]) <= Chain::kVMax[u] * kDt_s + extra_rad + kStepTol_rad)) return false;
   }
   return true;
 }
@@ -172,8 +174,8 @@ TEST(ControlLoop, ConvergesOnALoopbackBusWithinPositionAndVelocityLimits) {
     // The loopback returns in cycle k what was written in cycle k-1: the loop wrote its command.
     EXPECT_EQ(rep.q_measured, q_prev_cmd) << "cycle " << k;
     ASSERT_TRUE(inside_limits(rep.q_command)) << "cycle " << k << ": " << rep.q_command.transpose();
-    ASSERT_TRUE(within_velocity_limits(rep.q_command, rep.q_measured))
-        << "cycle " << k << ": " << (rep.q_command - rep.q_measured).transpose();
+    ASSERT_TRUE(within_velocity_limits(rep.q_command, q_prev_cmd))
+        << "cycle " << k << ": " << (rep.q_command - q_prev_cmd).transpose();
     EXPECT_EQ(rep.faulty_joint, -1);
     if (rep.status == cfik::Status::converged && first_converged < 0) first_converged = k;
     // Once there the target does not move, so the arm stays there.
@@ -298,12 +300,15 @@ TEST(ControlLoop, BusFaultHoldsTheLastCommandNamesTheJointAndResumesAfterClearin
   bool converged = false;
   for (int i = 0; i < 400; ++i, ++k) {
     const Report& rep = rig.loop.cycle(at_us(k), target, scene);
+    // The loopback moves at read(): after the cycle, its true position is what it reported
+    // (no offset injected).
+    const Q q_read = rig.actual();
     ASSERT_EQ(rep.bus, hal::Result::ok);
     ASSERT_EQ(rep.faulty_joint, -1);
     ASSERT_TRUE(rep.status == cfik::Status::converged || rep.status == cfik::Status::off_target)
         << cfik::to_string(rep.status);
     ASSERT_TRUE(inside_limits(rep.q_command));
-    ASSERT_TRUE(within_velocity_limits(rep.q_command, rep.q_measured)) << "resumed cycle " << i;
+    ASSERT_TRUE(within_velocity_limits(rep.q_command, q_read)) << "resumed cycle " << i;
     converged = rep.status == cfik::Status::converged;
   }
   EXPECT_TRUE(converged);
@@ -438,8 +443,22 @@ TEST(ControlLoop, InactiveBusIsNotCommandedButTheReportSaysWhatWouldHaveBeenSent
     EXPECT_EQ(rep.status, cfik::Status::off_target);
     EXPECT_NE(rep.q_command, rep.q_measured);  // it would move ...
     EXPECT_EQ(rep.q_measured, start_q());      // ... but nothing was sent
+    EXPECT_FALSE(rep.sent);
     EXPECT_EQ(rig.actual(), start_q());
   }
+  // Active again, and the first cycle is a fault: none of the commands above was sent, so there
+  // is nothing to hold and nothing is written (the drives keep their own position).
+  ASSERT_EQ(rig.bus.activate(), hal::Result::ok);
+  ASSERT_EQ(rig.bus.inject_fault(6, hal::JointHealth::stale), hal::Result::ok);
+  for (int k = 5; k < 8; ++k) {
+    const Report& rep = rig.loop.cycle(at_us(k), target, scene);
+    EXPECT_EQ(rep.bus, hal::Result::retry);
+    EXPECT_EQ(rep.status, cfik::Status::hold);
+    EXPECT_FALSE(rep.sent);
+    EXPECT_EQ(rep.q_command, start_q());  // the report shows the measured position
+    EXPECT_EQ(rig.actual(), start_q()) << "cycle " << k;
+  }
+  EXPECT_EQ(rig.loop.counters().write_errors, 0u);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -471,7 +490,12 @@ TEST(ControlLoop, MeasurementJustBeyondALimitIsClampedNotInvalid) {
   bool converged = false;
   for (int k = 0; k < 400; ++k) {
     const Report& rep = rig.loop.cycle(at_us(k), target, scene);
+    // What the bus reported: its true position (the loopback moves at read()) plus the offsets.
+    Q q_read = rig.actual();
+    q_read[1] += kBeyond_rad;
+    q_read[3] -= kBeyond_rad;
     ASSERT_EQ(rep.bus, hal::Result::ok);
+    ASSERT_EQ(rep.refused_joint, -1);
     ASSERT_NE(rep.status, cfik::Status::invalid_input) << "cycle " << k;
     ASSERT_NE(rep.status, cfik::Status::hold) << "cycle " << k;
     if (k == 0) {
@@ -482,12 +506,93 @@ TEST(ControlLoop, MeasurementJustBeyondALimitIsClampedNotInvalid) {
     }
     ASSERT_TRUE(inside_limits(rep.q_measured));
     ASSERT_TRUE(inside_limits(rep.q_command)) << "cycle " << k << ": " << rep.q_command.transpose();
-    ASSERT_TRUE(within_velocity_limits(rep.q_command, rep.q_measured)) << "cycle " << k;
+    // Within v_max dt of the clamped value, so within v_max dt + the clamp of the reading.
+    ASSERT_TRUE(within_velocity_limits(rep.q_command, q_read, kBeyond_rad)) << "cycle " << k;
     converged = rep.status == cfik::Status::converged;
   }
   EXPECT_TRUE(converged);
   EXPECT_EQ(rig.loop.counters().invalid_inputs, 0u);
   EXPECT_EQ(rig.loop.counters().holds, 0u);
+}
+
+TEST(ControlLoop, MeasurementFarBeyondALimitIsRefusedAndTheArmHolds) {
+  // Joint 1 stands 0.05 rad inside its upper limit; then its reading gains 0.2 rad (an encoder
+  // offset fault): 0.15 rad beyond the limit, far more than limit_tolerance_rad. Clamping it
+  // would put the solver's velocity box 0.15 rad from the real joint, and the command with it.
+  const double tol = cfik::ControlLoopConfig<double>{}.limit_tolerance_rad;
+  ASSERT_GT(tol, 0.0);
+  ASSERT_LT(tol, 0.15);
+  Q q0 = start_q();
+  q0[1] = Chain::kQMax[1] - 0.05;
+  Rig rig;
+  ASSERT_NO_FATAL_FAILURE(rig.start(q0));
+  const auto target = target_of(goal_q());
+  EmptyScene scene;
+  int k = 0;
+  Report good{};
+  for (; k < 3; ++k) good = rig.loop.cycle(at_us(k), target, scene);
+  ASSERT_EQ(good.status, cfik::Status::off_target);
+  ASSERT_TRUE(good.sent);
+  ASSERT_EQ(rig.bus.set_position_offset(1, 0.2), hal::Result::ok);
+  ASSERT_GT(rig.actual()[1] + 0.2, Chain::kQMax[1] + tol);
+  const auto c0 = rig.loop.counters();
+  for (int i = 0; i < 5; ++i, ++k) {
+    const Report& rep = rig.loop.cycle(at_us(k), target, scene);
+    EXPECT_EQ(rep.bus, hal::Result::error) << "cycle " << k;
+    EXPECT_EQ(rep.status, cfik::Status::hold);
+    EXPECT_EQ(rep.refused_joint, 1);
+    EXPECT_EQ(rep.faulty_joint, -1);  // the drive itself reports ok
+    EXPECT_EQ(rep.q_command, good.q_command);  // the last accepted command again
+    EXPECT_TRUE(rep.sent);
+    // The loopback carries out a command one cycle later: the arm stands at the last good one.
+    EXPECT_EQ(rig.actual(), good.q_command) << "cycle " << k;
+  }
+  EXPECT_EQ(rig.loop.counters().bus_errors - c0.bus_errors, 5u);
+  EXPECT_EQ(rig.loop.counters().holds - c0.holds, 5u);
+
+  // Half the tolerance beyond the limit: clamped and tracked, the command within v_max dt + the
+  // clamp of the reading.
+  const double offset = Chain::kQMax[1] + 0.5 * tol - rig.actual()[1];
+  ASSERT_EQ(rig.bus.set_position_offset(1, offset), hal::Result::ok);
+  {
+    const Report& rep = rig.loop.cycle(at_us(k++), target, scene);
+    Q q_read = rig.actual();  // the loopback moves at read(): what it reported, less the offset
+    q_read[1] += offset;
+    EXPECT_EQ(rep.bus, hal::Result::ok);
+    EXPECT_EQ(rep.refused_joint, -1);
+    EXPECT_EQ(rep.q_measured[1], Chain::kQMax[1]);
+    EXPECT_EQ(rep.status, cfik::Status::off_target);
+    EXPECT_TRUE(within_velocity_limits(rep.q_command, q_read, 0.5 * tol));
+  }
+}
+
+TEST(ControlLoop, ArmStartingFarBeyondALimitIsNeverCommanded) {
+  // Even with a NaN target (which alone would be invalid_input): the refused reading comes first.
+  Q q0 = start_q();
+  q0[1] = Chain::kQMax[1] + 0.2;
+  Rig rig;
+  ASSERT_NO_FATAL_FAILURE(rig.start(q0));
+  EmptyScene scene;
+  auto bad = target_of(goal_q());
+  bad.X_BT.p.x() = std::numeric_limits<double>::quiet_NaN();
+  for (int k = 0; k < 4; ++k) {
+    const Report& rep = rig.loop.cycle(at_us(k), k % 2 == 0 ? target_of(goal_q()) : bad, scene);
+    EXPECT_EQ(rep.bus, hal::Result::error);
+    EXPECT_EQ(rep.status, cfik::Status::hold);
+    EXPECT_EQ(rep.refused_joint, 1);
+    EXPECT_FALSE(rep.sent);
+    EXPECT_EQ(rig.actual(), q0) << "cycle " << k;
+  }
+  EXPECT_EQ(rig.loop.counters().invalid_inputs, 0u);
+  // A NaN tolerance refuses every reading outside the limits, however close.
+  cfik::ControlLoopConfig<double> cfg = loop_config();
+  cfg.limit_tolerance_rad = std::numeric_limits<double>::quiet_NaN();
+  Q q1 = start_q();
+  q1[1] = Chain::kQMax[1];
+  Rig rig2(cfg);
+  ASSERT_NO_FATAL_FAILURE(rig2.start(q1));
+  ASSERT_EQ(rig2.bus.set_position_offset(1, 1e-9), hal::Result::ok);
+  EXPECT_EQ(rig2.loop.cycle(0, target_of(goal_q()), scene).refused_joint, 1);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -498,6 +603,8 @@ TEST(ControlLoop, MeasurementJustBeyondALimitIsClampedNotInvalid) {
 class NanPositionBus final : public hal::JointBus {
  public:
   int nan_joint = -1;  ///< -1: every position finite
+  hal::Result write_result = hal::Result::ok;  ///< what on_write answers (error: nothing taken)
+  bool follow = false;  ///< an accepted command becomes the position (else they stand still)
   int writes = 0;
   hal::JointCommand written[hal::kMaxJoints]{};
 
@@ -517,7 +624,11 @@ class NanPositionBus final : public hal::JointBus {
     return hal::Result::ok;
   }
   hal::Result on_write(std::uint64_t /*now_us*/, const hal::JointCommand* commands) override {
+    if (write_result != hal::Result::ok) return write_result;
     for (std::size_t i = 0; i < n_; ++i) written[i] = commands[i];
+    if (follow) {
+      for (std::size_t i = 0; i < n_; ++i) position_rad_[i] = commands[i].position_rad;
+    }
     ++writes;
     return hal::Result::ok;
   }
@@ -584,6 +695,48 @@ TEST(ControlLoop, NanMeasuredPositionIsABusErrorWithAFiniteCommand) {
   }
 }
 
+TEST(ControlLoop, AWriteTheBusRefusesIsAHoldAndTheLastAcceptedCommandStaysTheHoldPosition) {
+  hal::SimulatedClock stopwatch;
+  EmptyScene scene;
+  const auto target = target_of(goal_q());
+  NanPositionBus bus;
+  bus.follow = true;
+  ASSERT_EQ(bus.configure(bus_config(start_q())), hal::Result::ok);
+  ASSERT_EQ(bus.activate(), hal::Result::ok);
+  Loop loop(bus, stopwatch, loop_config());
+  Report good{};
+  for (int k = 0; k < 3; ++k) good = loop.cycle(at_us(k), target, scene);
+  ASSERT_EQ(good.status, cfik::Status::off_target);
+  ASSERT_TRUE(good.sent);
+  ASSERT_EQ(bus.writes, 3);
+  bus.write_result = hal::Result::error;  // e.g. a tx failure
+  int k = 3;
+  for (; k < 5; ++k) {
+    const Report& rep = loop.cycle(at_us(k), target, scene);
+    EXPECT_EQ(rep.bus, hal::Result::ok);
+    EXPECT_EQ(rep.solve.status, cfik::Status::off_target);  // the solver had a step ...
+    EXPECT_EQ(rep.write, hal::Result::error);                // ... the bus did not take it
+    EXPECT_FALSE(rep.sent);
+    EXPECT_EQ(rep.status, cfik::Status::hold);
+    EXPECT_NE(rep.q_command, good.q_command);
+  }
+  EXPECT_EQ(loop.counters().write_errors, 2u);
+  EXPECT_EQ(loop.counters().holds, 2u);
+  EXPECT_EQ(bus.writes, 3);
+  // Writes work again but a reading fails: the hold position is the last command the bus took.
+  bus.write_result = hal::Result::ok;
+  bus.nan_joint = 2;
+  const Report& rep = loop.cycle(at_us(k++), target, scene);
+  EXPECT_EQ(rep.bus, hal::Result::error);
+  EXPECT_EQ(rep.refused_joint, 2);
+  EXPECT_EQ(rep.q_command, good.q_command);
+  EXPECT_TRUE(rep.sent);
+  for (int j = 0; j < kDof; ++j) EXPECT_EQ(bus.written[j].position_rad, good.q_command[j]) << "joint " << j;
+  // The refused command was not carried out, so the next call is not warm-started from it.
+  bus.nan_joint = -1;
+  EXPECT_EQ(loop.cycle(at_us(k++), target, scene).previous.status, cfik::Status::invalid_input);
+}
+
 // ---------------------------------------------------------------------------------------------
 // 6. Overruns, measured with the stopwatch.
 
@@ -602,7 +755,8 @@ class SteppingClock final : public hal::Clock {
   std::uint64_t now_us_ = 0;
 };
 
-std::uint64_t overruns_with(hal::Clock& stopwatch, int cycles, std::uint32_t* step_us = nullptr) {
+std::uint64_t overruns_with(hal::Clock& stopwatch, int cycles, std::uint32_t* step_us = nullptr,
+                            bool* last_overrun = nullptr) {
   hal::LoopbackBus bus;
   EXPECT_EQ(bus.configure(bus_config(start_q())), hal::Result::ok);
   EXPECT_EQ(bus.activate(), hal::Result::ok);
@@ -611,21 +765,31 @@ std::uint64_t overruns_with(hal::Clock& stopwatch, int cycles, std::uint32_t* st
   const auto target = target_of(goal_q());
   for (int k = 0; k < cycles; ++k) loop.cycle(at_us(k), target, scene);
   if (step_us != nullptr) *step_us = loop.last_report().step_us;
+  if (last_overrun != nullptr) *last_overrun = loop.last_report().overrun;
   EXPECT_EQ(loop.counters().cycles, static_cast<std::uint64_t>(cycles));
   return loop.counters().overruns;
 }
 
 TEST(ControlLoop, OverrunsCountCyclesLongerThanThePeriod) {
   std::uint32_t step_us = 0;
+  bool overrun = false;
   {
     SteppingClock slow(kPeriodUs + 1);
-    EXPECT_EQ(overruns_with(slow, 5, &step_us), 5u);
+    EXPECT_EQ(overruns_with(slow, 5, &step_us, &overrun), 5u);
     EXPECT_EQ(step_us, kPeriodUs + 1);
+    EXPECT_TRUE(overrun);
   }
   {  // Exactly one period is not longer than the period.
     SteppingClock exact(kPeriodUs);
-    EXPECT_EQ(overruns_with(exact, 5, &step_us), 0u);
+    EXPECT_EQ(overruns_with(exact, 5, &step_us, &overrun), 0u);
     EXPECT_EQ(step_us, kPeriodUs);
+    EXPECT_FALSE(overrun);
+  }
+  {  // A cycle longer than 2^32 us (71 min): the report saturates, the overrun still counts.
+    SteppingClock stalled(std::uint64_t{1} << 33);
+    EXPECT_EQ(overruns_with(stalled, 2, &step_us, &overrun), 2u);
+    EXPECT_EQ(step_us, std::numeric_limits<std::uint32_t>::max());
+    EXPECT_TRUE(overrun);
   }
   {  // Simulated time does not move by itself: every cycle takes 0 us.
     hal::SimulatedClock frozen;
@@ -856,10 +1020,11 @@ TEST(ControlLoop, WarmStartedLoopConvergesWithinPositionAndVelocityLimits) {
       bool converged = false;
       for (int k = 0; k < 400 && !converged; ++k) {
         const Report& rep = rig.loop.cycle(at_us(k), target, scene);
+        const Q q_read = rig.actual();  // what it reported: the loopback moves at read(), no offset
         ASSERT_TRUE(rep.status == cfik::Status::converged || rep.status == cfik::Status::off_target)
             << cfik::to_string(rep.status);
         ASSERT_TRUE(inside_limits(rep.q_command));
-        ASSERT_TRUE(within_velocity_limits(rep.q_command, rep.q_measured)) << "cycle " << k;
+        ASSERT_TRUE(within_velocity_limits(rep.q_command, q_read)) << "cycle " << k;
         converged = rep.status == cfik::Status::converged;
       }
       // One more cycle so that the bus carries out the converged command.

@@ -3,7 +3,11 @@
 // the scenario really tests avoidance).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
+
+#include "cfik_cell/arm_registry.hpp"
 
 #include "cfik_cell/cell.hpp"
 #include "cfik_cell/scenario.hpp"
@@ -53,4 +57,27 @@ TEST(PaperScenarios, C_ThreeArms) {
   s.rate_hz = 50;
   s.duration_s = 16;
   expect_safe(cfik::cell::run_cell(s, true), 1.0);
+}
+
+// At a rate whose period is not whole microseconds (600 Hz: 1667 us), the cell's time base is the
+// loop's rounded period. With 1 / rate_hz, an arm moving at full speed looked too fast to the
+// cell's limit check (1667 us of motion against 1666.7 us allowed).
+TEST(PaperScenarios, A_AtARateWithARoundedPeriodHasNoLimitViolation) {
+  auto s = load("paper_a_human");
+  s.rate_hz = 600;
+  s.duration_s = 1.0;
+  ASSERT_FALSE(s.arms.empty());
+  // Start 0.3 rad off the path on joint 1, so that the arm has to hurry back at full speed.
+  s.arms[0].start_q.at(1) += 0.3;
+  const auto* info = cfik::cell::find_arm_model(s.arms[0].model);
+  ASSERT_NE(info, nullptr);
+  ASSERT_LE(s.arms[0].start_q[1], info->q_max[1]);
+  const auto r = cfik::cell::run_cell(s, false);
+  EXPECT_EQ(r.limit_violations, 0);
+  // The test means something only if some cycle moved joint 1 at (nearly) its full speed.
+  const double period_s = std::lround(1e6 / s.rate_hz) * 1e-6;
+  double fastest = 0.0;
+  const auto& trace = r.arm_traces.at(0);
+  for (std::size_t k = 1; k < trace.size(); ++k) fastest = std::max(fastest, std::abs(trace[k].q[1] - trace[k - 1].q[1]));
+  EXPECT_GT(fastest, 0.99 * info->v_max[1] * period_s);
 }

@@ -56,9 +56,12 @@ RunResult run_cell(const Scenario& sc, bool avoidance, const std::function<void(
   res.avoidance = avoidance;
   res.rate_hz = sc.rate_hz;
   res.duration_s = sc.duration_s;
-  const double dt = 1.0 / sc.rate_hz;
+  // The loop and the bus run on whole microseconds, so the cell's own time (people, targets,
+  // the limit check) follows the rounded period: 1 / rate_hz would drift from them at rates
+  // such as 600 Hz (1667 us). Exact for every rate whose period is whole microseconds.
   const auto period_us = static_cast<std::uint32_t>(std::lround(1e6 / sc.rate_hz));
-  const auto n_cycles = static_cast<std::size_t>(std::floor(sc.duration_s * sc.rate_hz)) + 1;
+  const double dt = static_cast<double>(period_us) / 1e6;
+  const auto n_cycles = static_cast<std::size_t>(std::floor(sc.duration_s * 1e6 / static_cast<double>(period_us))) + 1;
 
   std::vector<ArmRuntime> arms(sc.arms.size());
   for (std::size_t i = 0; i < sc.arms.size(); ++i) {

@@ -1,19 +1,23 @@
 // cfik::ControlLoop: one arm's fixed-rate cycle on the HAL: read joint states, run the CFIK
 // tracking step toward the current end-effector target, write joint commands. It owns the
-// solver and every buffer; a cycle allocates nothing, throws nothing and calls no OS function.
+// solver and every buffer; a cycle allocates nothing, throws nothing and calls no OS function
+// itself (the bus and the stopwatch are HAL interfaces; their backends may).
 //
 // Safety rules of a cycle (docs/control-loop.md):
 // - The bus reports retry or error, or a joint is unhealthy: no new target. The last command
-//   is sent again (the hold position); the cycle counts a hold and names the joint. Before the
-//   first command nothing is written (there is no trusted position to hold yet).
+//   the bus accepted is sent again (the hold position); the cycle counts a hold and names the
+//   joint. Without such a command nothing is written (there is no trusted position to hold).
 // - The solver reports hold or invalid_input: the arm is commanded to stay where it is.
-// - Measured positions slightly outside the limits (encoder quantisation, lag) are clamped into
-//   the limits before the solver sees them; a non-finite measurement is a bus fault.
+// - Measured positions at most limit_tolerance_rad outside the limits (encoder quantisation,
+//   lag) are clamped into the limits before the solver sees them. A non-finite measurement, or
+//   one further outside, is refused: a bus error (a command computed from it could jump).
+// - A write the bus refuses is a hold: the hold position stays the last accepted command.
 #pragma once
 
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 
 #include "cfik/scene.hpp"
 #include "cfik/solver/solver.hpp"
@@ -28,6 +32,10 @@ struct ControlLoopConfig {
   std::uint32_t period_us = 10000;  ///< control period; dt of the tracking step
   SolverParams<S> solver{};
   bool avoidance = true;  ///< false: plain closed-loop IK (Algorithm 1), the scene is ignored
+  /// A measured position at most this far outside its limit (rad) is clamped onto it; further
+  /// outside it is refused (a bus error). The command of a clamped cycle is within v_max dt of
+  /// the clamped value, so within v_max dt + limit_tolerance_rad of the reading.
+  double limit_tolerance_rad = 1e-3;
 };
 
 struct ControlLoopCounters {
@@ -35,7 +43,8 @@ struct ControlLoopCounters {
   std::uint64_t overruns = 0;  ///< cycles whose own work took longer than the period
   std::uint64_t holds = 0;     ///< cycles that held (sent no fresh target)
   std::uint64_t bus_retries = 0;
-  std::uint64_t bus_errors = 0;
+  std::uint64_t bus_errors = 0;  ///< read errors, refused readings included
+  std::uint64_t write_errors = 0;  ///< writes the bus refused (counted as holds too)
   std::uint64_t invalid_inputs = 0;
 };
 
@@ -58,9 +67,18 @@ class ControlLoop {
     /// What the track call was told about the loop's previous one (its warm start input;
     /// status invalid_input when there was none). A replay of the call needs it.
     Previous previous{};
-    std::uint32_t step_us = 0;  ///< the cycle's own work, measured with the stopwatch
+    std::uint32_t step_us = 0;  ///< the cycle's own work, measured with the stopwatch (saturated)
+    /// The cycle's own work took longer than the period. Its command was already written; it is
+    /// as safe as any (within v_max dt of this cycle's reading) and reaches the drives late.
+    bool overrun = false;
     int faulty_joint = -1;      ///< first joint whose health is not ok, -1 if none
     hal::JointHealth health = hal::JointHealth::ok;
+    /// First joint whose reading was refused (not finite, or beyond a limit by more than
+    /// limit_tolerance_rad), -1 if none. The read is then an error.
+    int refused_joint = -1;
+    /// q_command went to the bus and the bus accepted it (it is now the hold position).
+    bool sent = false;
+    hal::Result write = hal::Result::ok;  ///< the bus's answer when a write was attempted
   };
 
   /// `bus` must be configured for kDof joints and active before the first cycle; `stopwatch`
@@ -85,14 +103,16 @@ class ControlLoop {
       previous_.status = Status::invalid_input;  // no solver call this cycle: nothing to continue
       if (report_.bus == hal::Result::retry) ++counters_.bus_retries; else ++counters_.bus_errors;
     }
+    // Without an accepted command there is no position to hold (a refused reading was replaced
+    // by a placeholder): nothing is written, the drives keep their own position.
+    if (report_.bus == hal::Result::ok || have_command_) write_commands(now_us);
     if (report_.status == Status::hold || report_.status == Status::invalid_input) ++counters_.holds;
     if (report_.status == Status::invalid_input) ++counters_.invalid_inputs;
-    // Before the first good read there is no position to hold (a non-finite reading was
-    // replaced by a placeholder): nothing is written, the drives keep their own position.
-    if (report_.bus == hal::Result::ok || have_command_) write_commands(now_us);
     const std::uint64_t t1 = stopwatch_.now_us();
-    report_.step_us = static_cast<std::uint32_t>(t1 > t0 ? t1 - t0 : 0);
-    if (report_.step_us > config_.period_us) ++counters_.overruns;
+    const std::uint64_t step_us = t1 > t0 ? t1 - t0 : 0;
+    report_.step_us = step_us > UINT32_MAX ? UINT32_MAX : static_cast<std::uint32_t>(step_us);
+    report_.overrun = step_us > config_.period_us;
+    if (report_.overrun) ++counters_.overruns;
     return report_;
   }
 
@@ -107,13 +127,21 @@ class ControlLoop {
 
  private:
   hal::Result read_states(std::uint64_t now_us) noexcept {
+    // A read that fails before filling the states (an unconfigured bus) must not leave the last
+    // cycle's values looking fresh.
+    for (int j = 0; j < kDof; ++j) states_[j] = hal::JointState{std::numeric_limits<double>::quiet_NaN(), 0.0, hal::JointHealth::ok, 0};
     hal::Result r = bus_.read(now_us, states_, static_cast<std::size_t>(kDof));
+    const double tol = config_.limit_tolerance_rad;
     for (int j = 0; j < kDof; ++j) {
       const hal::JointState& st = states_[j];
       const double lo = Chain::kQMin[static_cast<std::size_t>(j)];
       const double hi = Chain::kQMax[static_cast<std::size_t>(j)];
-      if (!std::isfinite(st.position_rad)) {
+      // Written so that a NaN tolerance refuses every reading outside the limits.
+      const bool refused = !std::isfinite(st.position_rad) || (st.position_rad < lo && !(lo - st.position_rad <= tol)) ||
+                           (st.position_rad > hi && !(st.position_rad - hi <= tol));
+      if (refused) {
         r = hal::Result::error;
+        if (report_.refused_joint < 0) report_.refused_joint = j;
         report_.q_measured[j] = static_cast<S>(lo > 0.0 ? lo : (hi < 0.0 ? hi : 0.0));
       } else {
         const double clamped = st.position_rad < lo ? lo : (st.position_rad > hi ? hi : st.position_rad);
@@ -146,13 +174,27 @@ class ControlLoop {
   }
 
   void write_commands(std::uint64_t now_us) noexcept {
-    for (int j = 0; j < kDof; ++j) commands_[j].position_rad = static_cast<double>(report_.q_command[j]);
-    // Only an active bus takes commands; the cycle still reports what it would have sent.
-    if (bus_.state() == hal::LifecycleState::active) {
-      (void)bus_.write(now_us, commands_, static_cast<std::size_t>(kDof));
+    // Only an active bus takes commands; the cycle still reports what it would have sent. While
+    // it is not active the drives are not ours (they may be moved), so nothing sent before is a
+    // position to hold after it is activated again.
+    if (bus_.state() != hal::LifecycleState::active) {
+      have_command_ = false;
+      previous_.status = Status::invalid_input;  // the command was not carried out
+      return;
     }
-    last_command_ = report_.q_command;
-    have_command_ = true;
+    for (int j = 0; j < kDof; ++j) commands_[j].position_rad = static_cast<double>(report_.q_command[j]);
+    report_.write = bus_.write(now_us, commands_, static_cast<std::size_t>(kDof));
+    if (report_.write == hal::Result::ok) {
+      report_.sent = true;
+      last_command_ = report_.q_command;
+      have_command_ = true;
+      return;
+    }
+    // The drives did not take it: they keep the last accepted command, which stays the hold
+    // position, and the cycle is a hold.
+    ++counters_.write_errors;
+    report_.status = Status::hold;
+    previous_.status = Status::invalid_input;
   }
 
   hal::JointBus& bus_;

@@ -144,6 +144,7 @@ class CspMaster final : public JointBus {
   std::uint32_t missed_cycles_[kMaxJoints] = {};
   bool have_position_[kMaxJoints] = {};
   std::int32_t prev_position_[kMaxJoints] = {};
+  std::uint64_t prev_position_us_[kMaxJoints] = {};  // the read that brought prev_position_
   double velocity_rad_s_[kMaxJoints] = {};
   bool protocol_error_[kMaxJoints] = {};   // this cycle
   bool emcy_latched_[kMaxJoints] = {};
@@ -152,8 +153,9 @@ class CspMaster final : public JointBus {
   bool nmt_start_pending_[kMaxJoints] = {};
   JointHealth health_[kMaxJoints] = {};     // from the last read
   std::int32_t hold_target_[kMaxJoints] = {};
-  /// The last write() sent this joint a target while it was operation enabled (so hold_target_
-  /// is where the drive is going, and the base of the next step limit).
+  /// The last RPDO that went out gave this joint a target while it was operation enabled (so
+  /// hold_target_ is where the drive is going, and the base of the next step limit). Both change
+  /// only when an RPDO is really sent: a blocked send leaves the drive at the older target.
   bool target_live_[kMaxJoints] = {};
 
   bool bus_error_ = false;
@@ -161,6 +163,9 @@ class CspMaster final : public JointBus {
   std::uint32_t good_cycles_since_bus_error_ = 0;
   bool any_unhealthy_ = true;  // from the last read: no new targets this cycle
   bool sync_sent_ = false;     // a SYNC is outstanding: TPDOs are due by the next read
+  // write() had a SYNC to send, sent or not: a cycle without fresh TPDOs counts as missed even
+  // when the SYNC itself could not go out (a full tx queue must not look like a quiet bus).
+  bool sync_due_ = false;
   std::uint64_t activated_us_ = 0;
   bool activation_time_known_ = false;
   std::uint8_t sync_counter_ = 0;
