@@ -12,6 +12,24 @@ from .errors import ModelError
 CONVENTIONS = ("standard", "modified", "chain")
 KINDS = ("arm", "body")
 _IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+# Identifiers become C++ names: none may be a keyword. The model's name is its namespace, which
+# holds these namespaces of its own.
+_CPP_KEYWORDS = frozenset(
+    "alignas alignof and and_eq asm auto bitand bitor bool break case catch char char8_t char16_t char32_t class "
+    "compl concept const consteval constexpr constinit const_cast continue co_await co_return co_yield decltype "
+    "default delete do double dynamic_cast else enum explicit export extern false float for friend goto if inline "
+    "int long mutable namespace new noexcept not not_eq nullptr operator or or_eq private protected public register "
+    "reinterpret_cast requires return short signed sizeof static static_assert static_cast struct switch template "
+    "this thread_local throw true try typedef typeid typename union unsigned using virtual void volatile wchar_t "
+    "while xor xor_eq".split()
+)
+_RESERVED_MODEL_NAMES = frozenset({"points", "tools", "detail", "Chain", "Body", "std", "Eigen", "cfik", "model"})
+# Numbers beyond this are not lengths (m), angles (rad) or speeds (rad/s) of a robot: they only
+# overflow the generated arithmetic.
+_MAX_MAGNITUDE = 1e6
+# Free text goes into C++ comments and strings: one printable line, no backslash (a trailing
+# one would continue a // comment onto the next line of the header).
+_BAD_TEXT = re.compile(r"[\x00-\x08\x0b-\x1f\x7f\\]")
 _PI_EXPR = re.compile(r"^\s*([+-]?)\s*(?:(\d+(?:\.\d+)?)\s*\*\s*)?pi\s*(?:/\s*(\d+(?:\.\d+)?))?\s*$")
 
 
@@ -87,6 +105,8 @@ class _Reader:
 
     def __init__(self, path):
         self.path = path
+        self.used = {}  # id(mapping Node) -> the keys get() read from it
+        self.named = set()  # ids of mappings read whole with entries()
 
     def fail(self, node, message, field_name=None):
         raise ModelError(self.path, node.line if node else None, field_name or node.field, message)
@@ -95,6 +115,23 @@ class _Reader:
         if not isinstance(node.value, dict):
             self.fail(node, "expected a mapping")
         return node.value
+
+    def entries(self, node):
+        """The items of a mapping whose keys are names (sets, tools, points, sources)."""
+        self.named.add(id(node))
+        return self.mapping(node).items()
+
+    def check_no_unknown(self, node):
+        """Every key of every mapping was read (or is a name): a typo is an error, not a default."""
+        if isinstance(node.value, dict):
+            used = self.used.get(id(node), set())
+            for key, child in node.value.items():
+                if id(node) not in self.named and key not in used:
+                    self.fail(child, "unknown field")
+                self.check_no_unknown(child)
+        elif isinstance(node.value, list):
+            for child in node.value:
+                self.check_no_unknown(child)
 
     def sequence(self, node, length=None):
         if not isinstance(node.value, list):
@@ -105,6 +142,7 @@ class _Reader:
 
     def get(self, parent, key, required=True):
         m = self.mapping(parent)
+        self.used.setdefault(id(parent), set()).add(key)
         if key not in m:
             if required:
                 where = f"{parent.field}.{key}" if parent.field else key
@@ -112,15 +150,24 @@ class _Reader:
             return None
         return m[key]
 
-    def text(self, node):
+    def text(self, node, multiline=False):
         if not isinstance(node.value, str):
             self.fail(node, "expected text")
+        bad = _BAD_TEXT.search(node.value) or (not multiline and "\n" in node.value.strip())
+        if bad:
+            self.fail(node, "text must not contain backslashes or control characters" + ("" if multiline else " or line breaks"))
         return node.value
+
+    def name(self, node, key):
+        """A mapping key that becomes a C++ name (a set, tool or point)."""
+        if not isinstance(key, str) or not _IDENT.match(key) or key in _CPP_KEYWORDS:
+            self.fail(node, f"'{key}' is not a C++ identifier (or is a keyword)")
+        return key
 
     def ident(self, node):
         s = self.text(node)
-        if not _IDENT.match(s):
-            self.fail(node, f"'{s}' is not a C++ identifier")
+        if not _IDENT.match(s) or s in _CPP_KEYWORDS:
+            self.fail(node, f"'{s}' is not a C++ identifier (or is a keyword)")
         return s
 
     def number(self, node, angle=False):
@@ -128,8 +175,10 @@ class _Reader:
         if isinstance(v, bool) or v is None:
             self.fail(node, f"expected a number, got '{v}'")
         if isinstance(v, (int, float)):
-            if not math.isfinite(v):
+            if isinstance(v, float) and not math.isfinite(v):
                 self.fail(node, "expected a finite number")
+            if abs(v) > _MAX_MAGNITUDE:
+                self.fail(node, f"out of range (|value| <= {_MAX_MAGNITUDE:g})")
             return float(v)
         if angle and isinstance(v, str):
             m = _PI_EXPR.match(v)
@@ -139,6 +188,8 @@ class _Reader:
                 den = float(m.group(3)) if m.group(3) else 1.0
                 if den == 0:
                     self.fail(node, "division by zero")
+                if not abs(num * math.pi / den) <= _MAX_MAGNITUDE:
+                    self.fail(node, f"out of range (|value| <= {_MAX_MAGNITUDE:g})")
                 return sign * num * math.pi / den
         kind = "an angle (number or k*pi/m)" if angle else "a number"
         self.fail(node, f"expected {kind}, got '{v}'")
@@ -158,6 +209,7 @@ class _Reader:
 
     def pose(self, node):
         self.mapping(node)
+        self.source(node)  # a citation, checked as text; not generated
         xyz = self.get(node, "xyz", required=False)
         rpy = self.get(node, "rpy", required=False)
         return Pose(self.vector(xyz, 3) if xyz else [0.0] * 3, self.vector(rpy, 3, True) if rpy else [0.0] * 3)
@@ -215,14 +267,12 @@ def _sphere(r, node, index, set_name, kind, n_links):
 
 
 def _sphere_sets(r, node, kind, n_links):
-    sets_map = r.mapping(node)
-    if not sets_map:
+    if not r.mapping(node):
         r.fail(node, "at least one sphere set is required")
     resolved = {}
     ordered = []
-    for set_name, set_node in sets_map.items():
-        if not _IDENT.match(str(set_name)):
-            r.fail(set_node, f"'{set_name}' is not a C++ identifier")
+    for set_name, set_node in r.entries(node):
+        r.name(set_node, set_name)
         r.mapping(set_node)
         spheres = []
         inc = r.get(set_node, "include", required=False)
@@ -261,17 +311,20 @@ def load(path):
         digest = hashlib.sha256(f.read()).hexdigest()
     r = _Reader(path)
     r.mapping(root)
-    name = r.ident(r.get(root, "name"))
+    name_node = r.get(root, "name")
+    name = r.ident(name_node)
+    if name in _RESERVED_MODEL_NAMES or name.startswith("spheres_"):
+        r.fail(name_node, f"'{name}' is reserved (a namespace the generated header uses)")
     kind_node = r.get(root, "kind")
     kind = r.text(kind_node)
     if kind not in KINDS:
         r.fail(kind_node, f"unknown kind '{kind}' (expected one of {', '.join(KINDS)})")
     m = Model(path=path, sha256=digest, name=name, kind=kind)
     desc = r.get(root, "description", required=False)
-    m.description = r.text(desc).strip() if desc else ""
+    m.description = r.text(desc, multiline=True).strip() if desc else ""
     src = r.get(root, "sources", required=False)
     if src is not None:
-        m.sources = {str(k): r.text(v) for k, v in r.mapping(src).items()}
+        m.sources = {r.name(v, k): r.text(v) for k, v in r.entries(src)}
     n_links = 0
     if kind == "arm":
         conv_node = r.get(root, "convention")
@@ -291,10 +344,8 @@ def load(path):
         n_links = m.dof
         tools = r.get(root, "tools", required=False)
         if tools is not None:
-            for tname, tnode in r.mapping(tools).items():
-                if not _IDENT.match(str(tname)):
-                    r.fail(tnode, f"'{tname}' is not a C++ identifier")
-                m.tools[str(tname)] = r.pose(tnode)
+            for tname, tnode in r.entries(tools):
+                m.tools[r.name(tnode, tname)] = r.pose(tnode)
         tool = r.get(root, "tool", required=False)
         if tool is not None:
             m.tool = r.text(tool)
@@ -307,16 +358,18 @@ def load(path):
         fr = r.get(root, "frame", required=False)
         m.frame = r.text(fr) if fr else "body"
         pl = r.get(root, "placement", required=False)
-        m.placement = r.text(pl).strip() if pl else ""
+        m.placement = r.text(pl, multiline=True).strip() if pl else ""
     pts = r.get(root, "points", required=False)
+    if pts is not None and kind != "arm":
+        r.fail(pts, "a body has no points (they are generated for arms only)")
     if pts is not None:
-        for pname, pnode in r.mapping(pts).items():
-            if not _IDENT.match(str(pname)):
-                r.fail(pnode, f"'{pname}' is not a C++ identifier")
-            link_node = r.get(pnode, "link") if kind == "arm" else None
-            link = r.integer(link_node) if link_node else 0
-            if kind == "arm" and not 0 <= link <= n_links:
+        for pname, pnode in r.entries(pts):
+            r.name(pnode, pname)
+            link_node = r.get(pnode, "link")
+            link = r.integer(link_node)
+            if not 0 <= link <= n_links:
                 r.fail(link_node, f"link {link} does not exist (the arm has links 0..{n_links})")
             m.points.append(Point(str(pname), link, r.vector(r.get(pnode, "at"), 3), r.source(pnode)))
     m.sphere_sets = _sphere_sets(r, r.get(root, "sphere_sets"), kind, n_links)
+    r.check_no_unknown(root)
     return m

@@ -57,7 +57,11 @@ def _chain(root_el, root, tip, path):
 
 def _fmt(x):
     x = 0.0 if abs(x) < 1e-15 else x
-    return repr(round(x, 15))
+    s = repr(round(x, 15))
+    # YAML 1.1 readers (PyYAML) take 5e-05 for text: give every exponent form a dot.
+    if "e" in s and "." not in s:
+        s = s.replace("e", ".0e", 1)
+    return s
 
 
 def _vec(v):

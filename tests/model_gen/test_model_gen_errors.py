@@ -13,6 +13,7 @@ import contextlib
 import io
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -288,6 +289,107 @@ class GenerateErrors(_GeneratorCase):
         self.assertNotIn("Traceback", proc.stderr)
 
 
+class InputHardening(_GeneratorCase):
+    """What a YAML file can say that is not a model: each is an error with a location."""
+
+    def test_unknown_field(self):
+        text = replace_once(VALID, "    d: 0.2\n", "    d: 0.2\n    offest: 0.5\n")
+        self.assert_model_error(text, "joints[0].offest", line_of(text, "offest"), "unknown field")
+
+    def test_duplicate_key(self):
+        text = replace_once(VALID, "    d: 0.2\n", "    d: 0.2\n    d: 5\n")
+        self.assert_model_error(text, "joints[0].d", line_of(text, "d: 5"), "given twice")
+
+    def test_duplicate_sphere_set(self):
+        text = VALID + "  main:\n    spheres:\n      - {name: s9, link: 1, centre: [0, 0, 0], radius: 0.1}\n"
+        last_main = len(text.splitlines()) - 2
+        self.assert_model_error(text, "sphere_sets.main", last_main, "given twice")
+
+    def test_merge_key(self):
+        text = replace_once(VALID, "  flange: {xyz: [0, 0, 0.05]}\n",
+                            "  flange: &f {xyz: [0, 0, 0.05]}\n  other: {<<: *f, rpy: [0, 0, 1]}\n")
+        self.assert_model_error(text, "tools.other.<<", line_of(text, "other:"), "merge keys")
+
+    def test_complex_key(self):
+        text = replace_once(VALID, "  elbow: {link: 1, at: [0, 0, 0]}\n", "  elbow: {link: 1, at: [0, 0, 0]}\n  ? [a, b]\n  : 1\n")
+        self.assert_model_error(text, "points", line_of(text, "? [a, b]"), "plain text")
+
+    def test_tags(self):
+        for value in ("!foo 0.2", "!!int abc", "!!python/object:os.system x"):
+            with self.subTest(value=value):
+                text = replace_once(VALID, "    d: 0.2\n", f"    d: {value}\n")
+                self.assert_model_error(text, "joints[0].d", line_of(text, "    d: !"), "cannot read the value")
+
+    def test_recursive_alias_and_deep_nesting(self):
+        text = replace_once(VALID, "  elbow: {link: 1, at: [0, 0, 0]}\n", "  elbow: &e {link: 1, at: [0, 0, 0], self: *e}\n")
+        _, proc = self.generate(text)
+        self.assertEqual(proc.returncode, 2, proc.stderr)
+        self.assertIn("nested deeper than", proc.stderr)
+        self.assertNotIn("Traceback", proc.stderr)
+        deep = VALID + "x: " + "[" * 3000 + "]" * 3000 + "\n"
+        _, proc = self.generate(deep)
+        self.assertEqual(proc.returncode, 2, proc.stderr)
+        self.assertIn("nested too deeply", proc.stderr)
+        self.assertNotIn("Traceback", proc.stderr)
+
+    def test_huge_numbers(self):
+        for value in ("1" + "0" * 400, "1.0e+308", "1.0e+7"):
+            with self.subTest(value=value):
+                text = replace_once(VALID, "    d: 0.2\n", f"    d: {value}\n")
+                self.assert_model_error(text, "joints[0].d", line_of(text, f"d: {value}"), "out of range")
+        text = replace_once(VALID, "    min: -1\n", "    min: -400000*pi\n")
+        self.assert_model_error(text, "joints[0].min", line_of(text, "min: -400000"), "out of range")
+
+    def test_yaml_1_2_exponents_are_numbers(self):
+        # PyYAML alone would read 2e-1 as text; the generator takes it as 0.2, as YAML 1.2 does.
+        path, proc = self.generate(replace_once(VALID, "    d: 0.2\n", "    d: 2e-1\n"))
+        self.assertEqual(proc.returncode, 0, proc.stderr)
+        with open(os.path.join(self.out, "tiny.hpp"), encoding="utf-8") as f:
+            header = f.read()
+        self.assertRegex(header, r"kDhD = \{\s*0\.2[0,]")
+        # Quoted, it stays text.
+        shutil.rmtree(self.out)
+        self.assert_model_error(replace_once(VALID, "    d: 0.2\n", '    d: "2e-1"\n'), "joints[0].d", 8, "expected a number")
+
+    def test_names_that_are_not_cpp_names(self):
+        self.assert_model_error(replace_once(VALID, "name: tiny", "name: int"), "name", 1, "keyword")
+        self.assert_model_error(replace_once(VALID, "name: tiny", "name: points"), "name", 1, "reserved")
+        self.assert_model_error(replace_once(VALID, "name: tiny", "name: spheres_x"), "name", 1, "reserved")
+        text = replace_once(VALID, "  flange: {xyz: [0, 0, 0.05]}\n", "  flange: {xyz: [0, 0, 0.05]}\n  class: {xyz: [0, 0, 0]}\n")
+        self.assert_model_error(text, "tools.class", line_of(text, "class:"), "keyword")
+
+    def test_text_that_would_break_the_header(self):
+        text = VALID + "sources: {R: 'see C:\\'}\n"
+        self.assert_model_error(text, "sources.R", line_of(text, "sources:"), "backslash")
+        body = textwrap.dedent(
+            """\
+            name: blob
+            kind: body
+            frame: "H\\n#error injected"
+            sphere_sets:
+              all:
+                spheres:
+                  - {centre: [0, 0, 0], radius: 0.1}
+            """
+        )
+        self.assert_model_error(body, "frame", 3, "line breaks")
+
+    def test_points_on_a_body(self):
+        body = textwrap.dedent(
+            """\
+            name: blob
+            kind: body
+            points:
+              nose: {link: 7, at: [0, 0, 0]}
+            sphere_sets:
+              all:
+                spheres:
+                  - {centre: [0, 0, 0], radius: 0.1}
+            """
+        )
+        self.assert_model_error(body, "points", line_of(body, "nose:"), "arms only")
+
+
 class ImportUrdfErrors(_GeneratorCase):
     def import_urdf(self, root, tip):
         urdf = self.write("two_link.urdf", URDF)
@@ -321,6 +423,22 @@ class ImportUrdfErrors(_GeneratorCase):
 
     def test_prismatic_joint(self):
         self.assert_urdf_error("base", "l3", "joint slide", "prismatic")
+
+    def test_small_numbers_round_trip(self):
+        # 5e-05 is text to a YAML 1.1 reader: the importer writes 5.0e-05.
+        urdf = self.write("small.urdf", URDF.replace('<origin xyz="0 0 0.2"', '<origin xyz="0 0.00005 0.2"'))
+        out = os.path.join(self.tmp, "small.yaml")
+        proc = self.run_model_gen("import-urdf", urdf, "--root", "base", "--tip", "l2", "-o", out)
+        self.assertEqual(proc.returncode, 0, proc.stderr)
+        with open(out, encoding="utf-8") as f:
+            text = f.read()
+        self.assertIn("5.0e-05", text)
+        import yaml  # the generator's own dependency
+
+        origins = [j["origin"]["xyz"] for j in yaml.safe_load(text)["joints"]]
+        self.assertTrue(all(isinstance(x, float) for xyz in origins for x in xyz), origins)
+        gen = self.run_model_gen("generate", out, "-o", self.out)
+        self.assertEqual(gen.returncode, 0, gen.stderr)
 
     def test_malformed_xml(self):
         urdf = self.write("broken.urdf", "<robot name='x'><link name='a'></robot>")

@@ -128,7 +128,57 @@ TEST(ScenarioLoader, WarmStart) {
   expect_error(replaced(kMinimal, "duration_s: 1\n", "duration_s: 1\nsolver: {track_warm_beta: 0}\n"), "4",
                "solver.track_warm_beta", "must be in (0, 1]");
 }
-TEST(ScenarioLoader, BadYaml) { expect_error(std::string(kMinimal) + "  - [unclosed\n", "14", "yaml", ""); }
+TEST(ScenarioLoader, BadYaml) {
+  const std::string path = write_temp("bad.yaml", std::string(kMinimal) + "  - [unclosed\n");
+  std::string error;
+  EXPECT_FALSE(cfik::cell::load_scenario(path, error).has_value());
+  // The line and the "yaml" field, then a message of its own (not empty).
+  const std::string head = path + ":14: yaml: ";
+  ASSERT_EQ(error.rfind(head, 0), 0u) << error;
+  EXPECT_GT(error.size(), head.size() + 3) << error;
+}
+
+// A misspelt or repeated field is an error, not a value silently ignored or overwritten.
+TEST(ScenarioLoader, UnknownAndRepeatedFields) {
+  expect_error(replaced(kMinimal, "    mode: cfik\n", "    mode: cfik\n    lag: 0.1\n"), "8", "arms[0].lag", "unknown field");
+  expect_error(replaced(kMinimal, "duration_s: 1\n", "duration_s: 1\nduration_s: -5\n"), "4", "duration_s", "given twice");
+  expect_error(replaced(kMinimal, "duration_s: 1\n", "duration_s: 1\npathh: []\n"), "4", "pathh", "unknown field");
+  expect_error(replaced(kMinimal, "{t: 0, q:", "{t: 0, w: 1, q:"), "12", "arms[0].path[0].w", "unknown field");
+  expect_error(replaced(kMinimal, "{t: 0, q: [0, 0.3, 0, -1.2, 0, 0.9, 0]}", "{t: 0, q: [0, 0.3, 0, -1.2, 0, 0.9, 0], xyz: [0, 0, 1]}"),
+               "12", "arms[0].path[0]", "not both");
+  expect_error(replaced(kMinimal, "duration_s: 1\n", "duration_s: 1\nsolver: {tau: 2}\n"), "4", "solver.tau", "unknown field");
+}
+
+// Overrides the solver would refuse on every call (invalid_input: the arm only holds) are
+// refused here; integers are checked before they are cast.
+TEST(ScenarioLoader, SolverOverridesOutOfRange) {
+  const auto with = [](const std::string& solver) { return replaced(kMinimal, "duration_s: 1\n", "duration_s: 1\nsolver: {" + solver + "}\n"); };
+  expect_error(with("margin_m: -1"), "4", "solver.margin_m", "must be in [0, 1]");
+  expect_error(with("gamma: -3"), "4", "solver.gamma", "must be > 0");
+  expect_error(with("gamma: 0"), "4", "solver.gamma", "must be > 0");
+  expect_error(with("track_iterations: 0"), "4", "solver.track_iterations", "whole number in [1, 1000]");
+  expect_error(with("track_iterations: 1.0e+30"), "4", "solver.track_iterations", "whole number in [1, 1000]");
+  expect_error(with("track_iterations: 2.5"), "4", "solver.track_iterations", "whole number");
+  expect_error(with("track_fallback_iterations: -7"), "4", "solver.track_fallback_iterations", "whole number in [0, 1000]");
+  std::string error;
+  const auto ok = cfik::cell::load_scenario(write_temp("ok.yaml", with("track_iterations: 3, track_fallback_iterations: 0")), error);
+  ASSERT_TRUE(ok.has_value()) << error;
+  EXPECT_EQ(ok->track_iterations, 3);
+  EXPECT_EQ(ok->track_fallback_iterations, 0);
+}
+
+TEST(ScenarioLoader, ArmAndSectionValues) {
+  expect_error(replaced(kMinimal, "    mode: cfik\n", "    mode: cfik\n    lag_s: 1.0e+300\n"), "8", "arms[0].lag_s", "must be in [0, 10]");
+  expect_error(replaced(kMinimal, "    mode: cfik\n", "    mode: cfik\n    max_ee_error_m: -1\n"), "8", "arms[0].max_ee_error_m",
+               "must be > 0");
+  expect_error(replaced(kMinimal, "{t: 0, q: [0, 0.3,", "{t: 0, q: [0, 3.0,"), "12", "arms[0].path[0].q[1]", "outside the joint limits");
+  expect_error(std::string(kMinimal) + "humans: 5\n", "13", "humans", "expected a list");
+  expect_error(std::string(kMinimal) + "humans: {name: p}\n", "13", "humans", "expected a list");
+  expect_error(std::string(kMinimal) + "static: 5\n", "13", "static", "expected a mapping");
+  expect_error(std::string(kMinimal) + "static: {boxes: {name: b}}\n", "13", "static.boxes", "expected a list");
+  expect_error(std::string(kMinimal) + "static:\n  bodies:\n    - {name: b, model: baxter_body, set: all, ignore_arm_links_upto: 1.0e+30}\n", "15",
+               "static.bodies[0].ignore_arm_links_upto", "whole number");
+}
 TEST(ScenarioLoader, MissingFile) {
   std::string error;
   EXPECT_FALSE(cfik::cell::load_scenario("/nonexistent/x.yaml", error).has_value());

@@ -1,6 +1,7 @@
 // Scenario YAML -> Scenario, with "FILE:LINE: field: message" errors. yaml-cpp throws; every
 // exception stops here and becomes an error string.
 #include <cmath>
+#include <initializer_list>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -26,6 +27,27 @@ int line_of(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1
   throw LoadError(line_of(n), field, what);
 }
 
+// A mapping with only these keys, each once: a misspelt or repeated field is an error, not a
+// silently ignored or overwritten value (yaml-cpp itself keeps the first of two equal keys).
+void check_map(const YAML::Node& n, const std::string& field, std::initializer_list<const char*> allowed) {
+  if (!n.IsMap()) fail(n, field.empty() ? "file" : field, "expected a mapping");
+  std::set<std::string> seen;
+  for (const auto& kv : n) {
+    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
+    const std::string where = field.empty() ? key : field + "." + key;
+    bool known = false;
+    for (const char* a : allowed) known = known || key == a;
+    if (!known) fail(kv.first, where, "unknown field");
+    if (!seen.insert(key).second) fail(kv.first, where, "given twice");
+  }
+}
+
+// A list (possibly empty) for an optional section such as humans or boxes.
+const YAML::Node& list(const YAML::Node& n, const std::string& field) {
+  if (!n.IsSequence()) fail(n, field, "expected a list");
+  return n;
+}
+
 YAML::Node need(const YAML::Node& parent, const char* key, const std::string& field) {
   if (!parent.IsMap()) fail(parent, field, "expected a mapping");
   YAML::Node n = parent[key];
@@ -43,6 +65,15 @@ double number(const YAML::Node& n, const std::string& field) {
   }
   if (!std::isfinite(v)) fail(n, field, "expected a finite number");
   return v;
+}
+
+// A whole number in [lo, hi] (checked before the cast: a double outside int is undefined).
+int integer(const YAML::Node& n, const std::string& field, int lo, int hi) {
+  const double v = number(n, field);
+  if (!(v >= lo && v <= hi) || v != std::floor(v)) {
+    fail(n, field, "expected a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
+  return static_cast<int>(v);
 }
 
 double number_or(const YAML::Node& parent, const char* key, double fallback, const std::string& field) {
@@ -70,8 +101,10 @@ Eigen::Vector3d vec3(const YAML::Node& n, const std::string& field) {
   return {v[0], v[1], v[2]};
 }
 
-PoseSpec pose(const YAML::Node& n, const std::string& field) {
+// `waypoint`: the pose is part of a path waypoint, whose keys its caller checks (t too).
+PoseSpec pose(const YAML::Node& n, const std::string& field, bool waypoint = false) {
   if (!n.IsMap()) fail(n, field, "expected a mapping {xyz: [..], rpy: [..]}");
+  if (!waypoint) check_map(n, field, {"xyz", "rpy"});
   PoseSpec p;
   if (n["xyz"]) p.xyz = vec3(n["xyz"], field + ".xyz");
   if (n["rpy"]) p.rpy = vec3(n["rpy"], field + ".rpy");
@@ -85,6 +118,7 @@ void check_times(const YAML::Node& list, const std::vector<double>& times, const
 }
 
 ArmSpec arm(const YAML::Node& n, const std::string& field) {
+  check_map(n, field, {"name", "model", "avoidance_set", "clearance_set", "mode", "base", "start_q", "lag_s", "max_ee_error_m", "path"});
   ArmSpec a;
   a.name = text(need(n, "name", field), field + ".name");
   a.model = text(need(n, "model", field), field + ".model");
@@ -110,19 +144,28 @@ ArmSpec arm(const YAML::Node& n, const std::string& field) {
     }
   }
   a.lag_s = number_or(n, "lag_s", 0.0, field);
-  if (a.lag_s < 0) fail(n["lag_s"], field + ".lag_s", "must be >= 0");
+  if (!(a.lag_s >= 0 && a.lag_s <= 10)) fail(n["lag_s"], field + ".lag_s", "must be in [0, 10] s");
   a.max_ee_error_m = number_or(n, "max_ee_error_m", a.max_ee_error_m, field);
+  if (!(a.max_ee_error_m > 0)) fail(n["max_ee_error_m"], field + ".max_ee_error_m", "must be > 0");
   const YAML::Node path = need(n, "path", field);
   if (!path.IsSequence() || path.size() == 0) fail(path, field + ".path", "expected a non-empty list of waypoints");
   std::vector<double> times;
   for (std::size_t i = 0; i < path.size(); ++i) {
     const std::string wf = field + ".path[" + std::to_string(i) + "]";
     Waypoint w;
+    check_map(path[i], wf, {"t", "q", "xyz", "rpy"});
     w.t_s = number(need(path[i], "t", wf), wf + ".t");
+    if (path[i]["q"] && (path[i]["xyz"] || path[i]["rpy"])) fail(path[i], wf, "a waypoint has either q or xyz / rpy, not both");
     if (path[i]["q"]) {
       w.q = numbers(path[i]["q"], wf + ".q", static_cast<std::size_t>(info->dof));
+      for (int j = 0; j < info->dof; ++j) {
+        const auto uj = static_cast<std::size_t>(j);
+        if (w.q[uj] < info->q_min[uj] || w.q[uj] > info->q_max[uj]) {
+          fail(path[i]["q"][uj], wf + ".q[" + std::to_string(j) + "]", "outside the joint limits");
+        }
+      }
     } else if (path[i]["xyz"]) {
-      w.pose = pose(path[i], wf);
+      w.pose = pose(path[i], wf, true);
     } else {
       fail(path[i], wf, "a waypoint needs either q: [...] or xyz: [...] (with optional rpy)");
     }
@@ -134,6 +177,7 @@ ArmSpec arm(const YAML::Node& n, const std::string& field) {
 }
 
 HumanSpec human(const YAML::Node& n, const std::string& field) {
+  check_map(n, field, {"name", "avoidance_set", "clearance_set", "floor_z", "scale", "path"});
   HumanSpec h;
   h.name = text(need(n, "name", field), field + ".name");
   if (n["avoidance_set"]) h.avoidance_set = text(n["avoidance_set"], field + ".avoidance_set");
@@ -150,6 +194,7 @@ HumanSpec human(const YAML::Node& n, const std::string& field) {
   for (std::size_t i = 0; i < path.size(); ++i) {
     const std::string wf = field + ".path[" + std::to_string(i) + "]";
     HumanWaypoint w;
+    check_map(path[i], wf, {"t", "x", "y", "theta"});
     w.t_s = number(need(path[i], "t", wf), wf + ".t");
     w.x_m = number(need(path[i], "x", wf), wf + ".x");
     w.y_m = number(need(path[i], "y", wf), wf + ".y");
@@ -173,12 +218,7 @@ Range range(const YAML::Node& parent, const char* key, Range fallback, bool posi
 }
 
 SweepSpec sweep_spec(const YAML::Node& n) {
-  if (!n.IsMap()) fail(n, "sweep", "expected a mapping");
-  static const std::set<std::string> known = {"dx_m", "dy_m", "speed", "shift_s", "scale", "arm_time_scale", "arm_shift_s"};
-  for (const auto& kv : n) {
-    const std::string key = kv.first.Scalar();
-    if (known.count(key) == 0) fail(kv.first, "sweep." + key, "unknown field");
-  }
+  check_map(n, "sweep", {"dx_m", "dy_m", "speed", "shift_s", "scale", "arm_time_scale", "arm_shift_s"});
   SweepSpec d;
   SweepSpec s;
   s.dx_m = range(n, "dx_m", d.dx_m, false);
@@ -194,6 +234,7 @@ SweepSpec sweep_spec(const YAML::Node& n) {
 Scenario scenario(const YAML::Node& root) {
   Scenario s;
   if (!root.IsMap()) fail(root, "file", "expected a mapping at the top level");
+  check_map(root, "", {"name", "description", "rate_hz", "duration_s", "solver", "sweep", "arms", "humans", "static"});
   s.name = text(need(root, "name", ""), "name");
   if (root["description"]) s.description = text(root["description"], "description");
   s.rate_hz = number(need(root, "rate_hz", ""), "rate_hz");
@@ -201,12 +242,19 @@ Scenario scenario(const YAML::Node& root) {
   s.duration_s = number(need(root, "duration_s", ""), "duration_s");
   if (!(s.duration_s > 0.0)) fail(root["duration_s"], "duration_s", "must be > 0");
   if (YAML::Node p = root["solver"]) {
+    check_map(p, "solver",
+              {"tau_s", "gamma", "margin_m", "track_iterations", "track_fallback_iterations", "track_warm_start", "track_warm_beta"});
     s.tau_s = number_or(p, "tau_s", s.tau_s, "solver");
     s.gamma = number_or(p, "gamma", s.gamma, "solver");
     s.margin_m = number_or(p, "margin_m", s.margin_m, "solver");
-    s.track_iterations = static_cast<int>(number_or(p, "track_iterations", -1, "solver"));
-    s.track_fallback_iterations = static_cast<int>(number_or(p, "track_fallback_iterations", -1, "solver"));
+    // The solver refuses (invalid_input on every call) what these ranges leave out.
     if (!(s.tau_s > 0)) fail(p["tau_s"], "solver.tau_s", "must be > 0");
+    if (!(s.gamma > 0)) fail(p["gamma"], "solver.gamma", "must be > 0");
+    if (!(s.margin_m >= 0 && s.margin_m <= 1)) fail(p["margin_m"], "solver.margin_m", "must be in [0, 1] m");
+    if (p["track_iterations"]) s.track_iterations = integer(p["track_iterations"], "solver.track_iterations", 1, 1000);
+    if (p["track_fallback_iterations"]) {
+      s.track_fallback_iterations = integer(p["track_fallback_iterations"], "solver.track_fallback_iterations", 0, 1000);
+    }
     if (YAML::Node w = p["track_warm_start"]) {
       const std::string v = text(w, "solver.track_warm_start");
       if (v == "off") s.track_warm_start = 0;
@@ -233,12 +281,16 @@ Scenario scenario(const YAML::Node& root) {
     }
   }
   if (YAML::Node humans = root["humans"]) {
+    list(humans, "humans");
     for (std::size_t i = 0; i < humans.size(); ++i) s.humans.push_back(human(humans[i], "humans[" + std::to_string(i) + "]"));
   }
   if (YAML::Node st = root["static"]) {
+    check_map(st, "static", {"boxes", "cylinders", "bodies"});
     if (YAML::Node boxes = st["boxes"]) {
+      list(boxes, "static.boxes");
       for (std::size_t i = 0; i < boxes.size(); ++i) {
         const std::string f = "static.boxes[" + std::to_string(i) + "]";
+        check_map(boxes[i], f, {"name", "pose", "half_extents"});
         BoxSpec b;
         b.name = text(need(boxes[i], "name", f), f + ".name");
         b.pose = pose(need(boxes[i], "pose", f), f + ".pose");
@@ -248,8 +300,10 @@ Scenario scenario(const YAML::Node& root) {
       }
     }
     if (YAML::Node cyl = st["cylinders"]) {
+      list(cyl, "static.cylinders");
       for (std::size_t i = 0; i < cyl.size(); ++i) {
         const std::string f = "static.cylinders[" + std::to_string(i) + "]";
+        check_map(cyl[i], f, {"name", "pose", "radius", "half_length"});
         CylinderSpec c;
         c.name = text(need(cyl[i], "name", f), f + ".name");
         c.pose = pose(need(cyl[i], "pose", f), f + ".pose");
@@ -260,15 +314,19 @@ Scenario scenario(const YAML::Node& root) {
       }
     }
     if (YAML::Node bodies = st["bodies"]) {
+      list(bodies, "static.bodies");
       for (std::size_t i = 0; i < bodies.size(); ++i) {
         const std::string f = "static.bodies[" + std::to_string(i) + "]";
+        check_map(bodies[i], f, {"name", "model", "set", "pose", "ignore_arm_links_upto"});
         BodySpec b;
         b.name = text(need(bodies[i], "name", f), f + ".name");
         b.model = text(need(bodies[i], "model", f), f + ".model");
         b.set = text(need(bodies[i], "set", f), f + ".set");
         if (find_body_set(b.model, b.set) == nullptr) fail(bodies[i], f, "unknown body model/set '" + b.model + "/" + b.set + "'");
         if (bodies[i]["pose"]) b.pose = pose(bodies[i]["pose"], f + ".pose");
-        b.ignore_arm_links_upto = static_cast<int>(number_or(bodies[i], "ignore_arm_links_upto", -1, f));
+        if (bodies[i]["ignore_arm_links_upto"]) {
+          b.ignore_arm_links_upto = integer(bodies[i]["ignore_arm_links_upto"], f + ".ignore_arm_links_upto", -1, 64);
+        }
         s.bodies.push_back(b);
       }
     }
