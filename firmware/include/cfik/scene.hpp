@@ -70,6 +70,19 @@ template <typename S>
 bool positive(S x) noexcept {
   return finite(x) && x > S(0);
 }
+// Bounds far beyond any workcell, below which psi and the swept checks cannot overflow (in
+// float as in double): positions (m), sizes (m), speeds (m/s). docs/collision.md, "Inputs".
+inline constexpr double kMaxPosition_m = 1e4;
+inline constexpr double kMaxSize_m = 1e3;
+inline constexpr double kMaxSpeed_mps = 1e3;
+template <typename S, int N>
+bool bounded(const Eigen::Matrix<S, N, 1>& v, double limit) noexcept {
+  return v.allFinite() && v.cwiseAbs().maxCoeff() <= static_cast<S>(limit);
+}
+template <typename S>
+bool size_ok(S x) noexcept {
+  return positive(x) && x <= static_cast<S>(kMaxSize_m);
+}
 template <typename S>
 bool valid_rotation(const Mat3<S>& R) noexcept {
   if (!R.allFinite()) return false;
@@ -83,22 +96,21 @@ bool valid_rotation(const Mat3<S>& R) noexcept {
 /// Validation rules of the scene, usable on their own. Real-time safe: yes.
 template <typename S>
 bool is_valid(const SphereObstacle<S>& s) noexcept {
-  return s.p_B.allFinite() && s.v_B.allFinite() && scene_detail::positive(s.radius_m) &&
-         s.owner >= -1;
+  return scene_detail::bounded(s.p_B, scene_detail::kMaxPosition_m) && scene_detail::bounded(s.v_B, scene_detail::kMaxSpeed_mps) &&
+         scene_detail::size_ok(s.radius_m) && s.owner >= -1;
 }
 /// Real-time safe: yes.
 template <typename S>
 bool is_valid(const BoxObstacle<S>& b) noexcept {
-  return scene_detail::valid_rotation(b.X_BO.R) && b.X_BO.p.allFinite() &&
-         scene_detail::positive(b.half_extents_m.x()) &&
-         scene_detail::positive(b.half_extents_m.y()) &&
-         scene_detail::positive(b.half_extents_m.z());
+  return scene_detail::valid_rotation(b.X_BO.R) && scene_detail::bounded(b.X_BO.p, scene_detail::kMaxPosition_m) &&
+         scene_detail::size_ok(b.half_extents_m.x()) && scene_detail::size_ok(b.half_extents_m.y()) &&
+         scene_detail::size_ok(b.half_extents_m.z());
 }
 /// Real-time safe: yes.
 template <typename S>
 bool is_valid(const CylinderObstacle<S>& c) noexcept {
-  return scene_detail::valid_rotation(c.X_BO.R) && c.X_BO.p.allFinite() &&
-         scene_detail::positive(c.radius_m) && scene_detail::positive(c.half_length_m);
+  return scene_detail::valid_rotation(c.X_BO.R) && scene_detail::bounded(c.X_BO.p, scene_detail::kMaxPosition_m) &&
+         scene_detail::size_ok(c.radius_m) && scene_detail::size_ok(c.half_length_m);
 }
 
 /// A capacity-free, read-only view of a scene, so that code taking a scene need not be a template

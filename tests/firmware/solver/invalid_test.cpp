@@ -140,7 +140,9 @@ TYPED_TEST(Invalid, ConfigurationOutsideTheLimitsOrNotFinite) {
 TYPED_TEST(Invalid, BadControlPeriod) {
   Fixture<TypeParam> f;
   using S = typename TypeParam::S;
-  for (const S dt : {S(0), S(-0.01), std::numeric_limits<S>::quiet_NaN(), std::numeric_limits<S>::infinity()}) {
+  // Below 1 us, 1 / dt overflows the velocities (then psi is NaN): refused as well.
+  for (const S dt : {S(0), S(-0.01), std::numeric_limits<S>::quiet_NaN(), std::numeric_limits<S>::infinity(), S(1e-7),
+                     std::numeric_limits<S>::denorm_min()}) {
     f.expect_invalid(f.target, f.q, static_cast<const RawScene<S>*>(nullptr), dt, f.q, false);
   }
 }
@@ -183,6 +185,37 @@ TYPED_TEST(Invalid, BadSceneEntries) {
   s.cylinders[0].radius_m = S(0.1);
   s.cylinders[0].half_length_m = nan;
   f.expect_invalid(f.target, f.q, &s, S(0.01), f.q);
+  // Finite but beyond the scene's bounds (positions 1e4 m, sizes 1e3 m, speeds 1e3 m/s), where
+  // psi would overflow to -inf or NaN and read as clear: refused, as cfik::Scene refuses them.
+  s = ok;
+  s.spheres[0].v_B.x() = S(1e30);
+  f.expect_invalid(f.target, f.q, &s, S(0.01), f.q);
+  EXPECT_FALSE(cfik::is_valid(s.spheres[0]));
+  s = ok;
+  s.spheres[0].v_B.x() = S(1001);
+  f.expect_invalid(f.target, f.q, &s, S(0.01), f.q);
+  s = ok;
+  s.spheres[0].p_B.y() = S(-2e4);
+  f.expect_invalid(f.target, f.q, &s, S(0.01), f.q);
+  EXPECT_FALSE(cfik::is_valid(s.spheres[0]));
+  s = ok;
+  s.spheres[0].radius_m = S(2e3);
+  f.expect_invalid(f.target, f.q, &s, S(0.01), f.q);
+  s = ok;
+  s.nb = 1;
+  s.boxes[0].X_BO.p = cfik::Vec3<S>(S(2), S(0), S(0));
+  s.boxes[0].half_extents_m = cfik::Vec3<S>(S(0.1), S(2e3), S(0.1));
+  f.expect_invalid(f.target, f.q, &s, S(0.01), f.q);
+  EXPECT_FALSE(cfik::is_valid(s.boxes[0]));
+  // At the bounds themselves: accepted.
+  s = ok;
+  s.spheres[0].v_B.x() = S(1e3);
+  s.spheres[0].p_B.y() = S(1e4);
+  EXPECT_TRUE(cfik::is_valid(s.spheres[0]));
+  {
+    typename Fixture<TypeParam>::Q out;
+    EXPECT_NE(f.solver.track(f.target, f.q, s, S(0.01), out).status, cfik::Status::invalid_input);
+  }
 }
 
 TYPED_TEST(Invalid, BadParameters) {
@@ -214,6 +247,12 @@ TYPED_TEST(Invalid, BadParameters) {
   p = cfik::SolverParams<S>{};
   p.track_iterations = 0;
   expect_rejected(p);
+  // solve's dt: 0 (a static check) or at least 1 us; a denormal one overflowed 1 / dt.
+  for (const S dt : {std::numeric_limits<S>::denorm_min(), S(1e-7), S(-1)}) {
+    p = cfik::SolverParams<S>{};
+    p.solve_dt_s = dt;
+    expect_rejected(p);
+  }
 }
 
 }  // namespace

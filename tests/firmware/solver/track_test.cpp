@@ -425,4 +425,122 @@ TEST(TrackStatic, NeverEntersABoxOnTheWayToTheTarget) {
   }
 }
 
+// A sphere already inside a box, and a moving sphere obstacle that makes holding a predicted
+// collision, so that track may evade: an evading step must not push any sphere deeper into the
+// box (holding keeps that penetration as it is). Brute-force box signed distance, random cases.
+TEST(TrackStatic, AnEvadingStepNeverPushesDeeperIntoABox) {
+  using Chain = cfik::model::iiwa7::Chain;
+  using Spheres = cfik::model::iiwa7::spheres_compact::Set;
+  using Sv = cfik::Solver<Chain, Spheres, double>;
+  const auto box_gap = [](const Eigen::Vector3d& p, const cfik::BoxObstacle<double>& b, double r) {
+    const Eigen::Vector3d d = (b.X_BO.R.transpose() * (p - b.X_BO.p)).cwiseAbs() - b.half_extents_m;
+    return d.cwiseMax(0.0).norm() + std::min(d.maxCoeff(), 0.0) - r;
+  };
+  cfik::Rng rng(5);
+  int evading = 0, penetrating = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    Sv::JointVector q;
+    for (int i = 0; i < Chain::kDof; ++i) {
+      const auto u = std::size_t(i);
+      q[i] = rng.uniform(0.8 * Chain::kQMin[u], 0.8 * Chain::kQMax[u]);
+    }
+    const auto c = centres_of<IiwaD>(q);
+    const int m = 2 + int(rng.uniform(0.0, 4.999));
+    const Eigen::Vector3d dir = Eigen::Vector3d(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)).normalized();
+    cfik::Scene<double> scene;
+    cfik::BoxObstacle<double> b;
+    b.half_extents_m = Eigen::Vector3d(0.3, 0.3, 0.05);
+    b.X_BO.R = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), dir).toRotationMatrix();
+    b.X_BO.p = c.col(m) + dir * (Spheres::kRadius[std::size_t(m)] - rng.uniform(0.001, 0.03) + 0.05);
+    ASSERT_EQ(scene.add_box(b), cfik::AddResult::ok);
+    cfik::SphereObstacle<double> o;
+    o.radius_m = 0.1;
+    o.p_B = c.col(m) - dir * (Spheres::kRadius[std::size_t(m)] + 0.1 + rng.uniform(-0.02, 0.1));
+    o.v_B = dir * rng.uniform(0.2, 1.5);
+    ASSERT_EQ(scene.add_sphere(o), cfik::AddResult::ok);
+    Sv solver;
+    Sv::JointVector q_cmd;
+    const auto r = solver.track(target_of<IiwaD>(q), q, scene, 0.01, q_cmd);
+    if (r.status != cfik::Status::evading) continue;
+    ++evading;
+    const auto c1 = centres_of<IiwaD>(q_cmd);
+    for (int k = 0; k < Spheres::kSpheres; ++k) {
+      const double rk = Spheres::kRadius[std::size_t(k)];
+      const double g0 = box_gap(c.col(k), b, rk);
+      if (g0 >= 0.0) continue;
+      ++penetrating;
+      // The step's end and its midpoint, as the check looks at them.
+      EXPECT_GE(box_gap(c1.col(k), b, rk), g0 - 1e-9) << "trial " << trial << " sphere " << k;
+      EXPECT_GE(box_gap(0.5 * (c.col(k) + c1.col(k)), b, rk), g0 - 1e-9) << "trial " << trial << " sphere " << k;
+    }
+  }
+  // The cases really exercise the rule.
+  EXPECT_GT(evading, 20);
+  EXPECT_GT(penetrating, 20);
+  RecordProperty("evading_steps", evading);
+}
+
+// A psi that is not a number must count as a collision, never as clear: every caller reads
+// clear as !(psi > 0), which NaN passes. Here a denormal dt (which the solver's input check
+// refuses, so the constraints are called directly) turns the sphere velocities into 0 * inf.
+TEST(TrackStatic, APsiThatOverflowsCountsAsACollision) {
+  using Chain = cfik::model::iiwa7::Chain;
+  using Spheres = cfik::model::iiwa7::spheres_compact::Set;
+  struct OneSphere {
+    cfik::SphereObstacle<double> o;
+    int sphere_count() const { return 1; }
+    int box_count() const { return 0; }
+    int cylinder_count() const { return 0; }
+    const cfik::SphereObstacle<double>& sphere(int) const { return o; }
+    const cfik::BoxObstacle<double>& box(int) const { static cfik::BoxObstacle<double> b; return b; }
+    const cfik::CylinderObstacle<double>& cylinder(int) const { static cfik::CylinderObstacle<double> c; return c; }
+  };
+  Eigen::Matrix<double, 7, 1> q;
+  q << 0.0, 0.6, 0.0, -1.2, 0.0, 0.9, 0.0;
+  const auto c = centres_of<IiwaD>(q);
+  OneSphere scene;
+  scene.o.radius_m = 0.1;
+  scene.o.p_B = c.col(6) + Eigen::Vector3d(0.3, 0, 0);
+  cfik::ConstraintConfig<double> cfg;
+  cfg.dt_s = std::numeric_limits<double>::denorm_min();
+  Eigen::Matrix<double, 7, 1> grad;
+  const auto ev = cfik::constraint_gradient<Chain, Spheres>(q, q, scene, cfg, grad);
+  EXPECT_GE(ev.in_region, 1);
+  EXPECT_TRUE(ev.psi_max > 0.0) << ev.psi_max;
+}
+
+// The neighbour region counts margin_m like psi does: with a region (nr_factor r_m) smaller than
+// the margin, a sphere 3.5 cm from an obstacle, inside a 5 cm margin, is still a constraint.
+TEST(TrackStatic, TheNeighbourRegionCountsTheMargin) {
+  using Chain = cfik::model::iiwa7::Chain;
+  using Spheres = cfik::model::iiwa7::spheres_compact::Set;
+  using Sv = cfik::Solver<Chain, Spheres, double>;
+  Sv::JointVector q;
+  for (int i = 0; i < Chain::kDof; ++i) q[i] = 0.5 * (Chain::kQMin[std::size_t(i)] + Chain::kQMax[std::size_t(i)]);
+  const auto c = centres_of<IiwaD>(q);
+  cfik::Scene<double> scene;
+  cfik::SphereObstacle<double> o;
+  o.radius_m = 0.05;
+  o.p_B = c.col(6) + Eigen::Vector3d(0, 0, Spheres::kRadius[6] + o.radius_m + 0.035);
+  ASSERT_EQ(scene.add_sphere(o), cfik::AddResult::ok);
+  for (const double nr : {5.0, 0.5}) {
+    cfik::SolverParams<double> p;
+    p.margin_m = 0.05;
+    p.nr_factor = nr;
+    // nr_factor 0.5: a region of 0.5 r_m = 2.75 cm, smaller than the margin.
+    Sv solver(p);
+    Sv::JointVector q_out;
+    const auto r = solver.solve(target_of<IiwaD>(q), q, scene, q_out);
+    EXPECT_GE(r.pairs_in_region, 1) << "nr_factor " << nr;
+    // Independent: the distance at the answer against the margin. Either the solver moved the
+    // sphere out of the margin, or it did not call the answer converged.
+    const double gap = (centres_of<IiwaD>(q_out).col(6) - o.p_B).norm() - Spheres::kRadius[6] - o.radius_m;
+    if (r.status == cfik::Status::converged) {
+      EXPECT_GE(gap, p.margin_m - 1e-9) << "nr_factor " << nr;
+    } else {
+      EXPECT_EQ(r.status, cfik::Status::off_target) << "nr_factor " << nr;
+    }
+  }
+}
+
 }  // namespace

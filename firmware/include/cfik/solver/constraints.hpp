@@ -56,6 +56,13 @@ inline S bounding_radius(const Vec3<S>& h) noexcept {
   return h.norm();
 }
 
+// A psi that is not a number (an overflow the input bounds should prevent) is a predicted
+// collision: every caller reads "clear" as !(psi > 0), which NaN would pass.
+template <typename S>
+inline S unsafe_if_not_finite(S psi) noexcept {
+  return std::isfinite(psi) ? psi : std::numeric_limits<S>::infinity();
+}
+
 }  // namespace solver_detail
 
 /// psi of every (robot sphere, obstacle) pair inside the neighbour region.
@@ -92,9 +99,10 @@ inline void evaluate_constraints(const Eigen::Matrix<S, 3, M>& p_BS, const Eigen
       const auto& o = scene.sphere(i);
       if (cfg.self_owner >= 0 && o.owner == cfg.self_owner) continue;
       const Vec3<S> c = o.p_B - p_m;
-      const S gap = c.norm() - r_m - o.radius_m;
+      const S gap = c.norm() - r_m - o.radius_m - cfg.margin_m;  // psi counts the margin: so must the region
       if (!vo::in_neighbour_region(gap, r_m, cfg.nr_factor, o.v_B.norm(), speed_bound[mi], cfg.tau_s)) continue;
-      const auto pp = vo::sphere_sphere(c, r_m + o.radius_m + cfg.margin_m, Vec3<S>(v_m - o.v_B), cfg.tau_s);
+      auto pp = vo::sphere_sphere(c, r_m + o.radius_m + cfg.margin_m, Vec3<S>(v_m - o.v_B), cfg.tau_s);
+      pp.value = solver_detail::unsafe_if_not_finite(pp.value);
       ++out.in_region;
       out.overlap = out.overlap || pp.overlap;
       if (pp.value > out.psi_max) out.psi_max = pp.value;
@@ -110,9 +118,10 @@ inline void evaluate_constraints(const Eigen::Matrix<S, 3, M>& p_BS, const Eigen
     }
     for (int i = 0; i < nb; ++i) {
       const auto& o = scene.box(i);
-      const S gap = (p_m - o.X_BO.p).norm() - solver_detail::bounding_radius(o.half_extents_m) - r_m;
+      const S gap = (p_m - o.X_BO.p).norm() - solver_detail::bounding_radius(o.half_extents_m) - r_m - cfg.margin_m;
       if (!vo::in_neighbour_region(gap, r_m, cfg.nr_factor, S(0), speed_bound[mi], cfg.tau_s)) continue;
-      const auto ps = vo::sphere_box(p_m, r_m + cfg.margin_m, v_m, o.X_BO, o.half_extents_m, cfg.tau_s);
+      auto ps = vo::sphere_box(p_m, r_m + cfg.margin_m, v_m, o.X_BO, o.half_extents_m, cfg.tau_s);
+      ps.value = solver_detail::unsafe_if_not_finite(ps.value);
       ++out.in_region;
       out.overlap = out.overlap || ps.overlap;
       if (ps.value > out.psi_max) out.psi_max = ps.value;
@@ -129,10 +138,10 @@ inline void evaluate_constraints(const Eigen::Matrix<S, 3, M>& p_BS, const Eigen
     for (int i = 0; i < nc; ++i) {
       const auto& o = scene.cylinder(i);
       const S bound = std::sqrt(o.radius_m * o.radius_m + o.half_length_m * o.half_length_m);
-      const S gap = (p_m - o.X_BO.p).norm() - bound - r_m;
+      const S gap = (p_m - o.X_BO.p).norm() - bound - r_m - cfg.margin_m;
       if (!vo::in_neighbour_region(gap, r_m, cfg.nr_factor, S(0), speed_bound[mi], cfg.tau_s)) continue;
-      const auto ps = vo::sphere_cylinder(p_m, r_m + cfg.margin_m, v_m, o.X_BO, o.radius_m, o.half_length_m,
-                                          cfg.tau_s);
+      auto ps = vo::sphere_cylinder(p_m, r_m + cfg.margin_m, v_m, o.X_BO, o.radius_m, o.half_length_m, cfg.tau_s);
+      ps.value = solver_detail::unsafe_if_not_finite(ps.value);
       ++out.in_region;
       out.overlap = out.overlap || ps.overlap;
       if (ps.value > out.psi_max) out.psi_max = ps.value;
@@ -164,14 +173,40 @@ inline bool swept_contact_static(const Vec3<S>& p0, const Vec3<S>& dp, S rr, con
     const auto& o = scene.box(i);
     if ((p0 - o.X_BO.p).norm() - solver_detail::bounding_radius(o.half_extents_m) - rr > travel) continue;
     if (vo::sphere_box(p0, rr, zero, o.X_BO, o.half_extents_m, dt_s).overlap) continue;
-    if (vo::sphere_box(p0, rr, v, o.X_BO, o.half_extents_m, dt_s).value > S(0)) return true;
+    if (!(vo::sphere_box(p0, rr, v, o.X_BO, o.half_extents_m, dt_s).value <= S(0))) return true;  // NaN: contact
   }
   for (int i = 0; i < scene.cylinder_count(); ++i) {
     const auto& o = scene.cylinder(i);
     const S bound = std::sqrt(o.radius_m * o.radius_m + o.half_length_m * o.half_length_m);
     if ((p0 - o.X_BO.p).norm() - bound - rr > travel) continue;
     if (vo::sphere_cylinder(p0, rr, zero, o.X_BO, o.radius_m, o.half_length_m, dt_s).overlap) continue;
-    if (vo::sphere_cylinder(p0, rr, v, o.X_BO, o.radius_m, o.half_length_m, dt_s).value > S(0)) return true;
+    if (!(vo::sphere_cylinder(p0, rr, v, o.X_BO, o.radius_m, o.half_length_m, dt_s).value <= S(0))) return true;
+  }
+  return false;
+}
+
+/// True when a sphere of radius rr that already penetrates a static box or cylinder at p0 is
+/// deeper in it at the middle or at the end of the step p0 -> p1 (the signed gap smaller by more
+/// than tol). Holding keeps a static penetration as it is, so an evading step must not deepen it;
+/// swept_contact_static sees only new contacts.
+template <typename S, class SceneT>
+inline bool static_penetration_deeper(const Vec3<S>& p0, const Vec3<S>& p1, S rr, const SceneT& scene, S tol) noexcept {
+  const Vec3<S> mid = S(0.5) * (p0 + p1);
+  const auto deeper = [&](const auto& sd, const Pose<S>& X_BO) {
+    Vec3<S> grad;
+    const S g0 = sd(Vec3<S>(X_BO.R.transpose() * (p0 - X_BO.p)), grad) - rr;
+    if (g0 > S(0)) return false;  // not penetrating now: swept_contact_static's case
+    const S g_mid = sd(Vec3<S>(X_BO.R.transpose() * (mid - X_BO.p)), grad) - rr;
+    const S g1 = sd(Vec3<S>(X_BO.R.transpose() * (p1 - X_BO.p)), grad) - rr;
+    return !(g_mid >= g0 - tol) || !(g1 >= g0 - tol);  // NaN: deeper
+  };
+  for (int i = 0; i < scene.box_count(); ++i) {
+    const auto& o = scene.box(i);
+    if (deeper(vo::detail::BoxSignedDistance<S>{o.half_extents_m}, o.X_BO)) return true;
+  }
+  for (int i = 0; i < scene.cylinder_count(); ++i) {
+    const auto& o = scene.cylinder(i);
+    if (deeper(vo::detail::CylinderSignedDistance<S>{o.radius_m, o.half_length_m}, o.X_BO)) return true;
   }
   return false;
 }
@@ -213,10 +248,11 @@ inline bool swept_contact_worse_than_hold(const Eigen::Matrix<S, 3, M>& p_BS0, c
       const S hold_min = swept_min_gap<S>(d0, w_hold, R);
       const S step_end = (d0 + dp + w_hold).norm() - R;
       const S hold_end = (d0 + w_hold).norm() - R;
-      if (step_min <= S(0) && step_min < hold_min - tol) return true;
-      if (step_end <= S(0) && step_end < hold_end - tol) return true;
+      if (!(step_min > S(0)) && !(step_min >= hold_min - tol)) return true;  // NaN: worse
+      if (!(step_end > S(0)) && !(step_end >= hold_end - tol)) return true;
     }
     if (swept_contact_static(p0, dp, r_m + margin_m, scene, dt_s)) return true;
+    if (static_penetration_deeper(p0, Vec3<S>(p_BS1.col(m)), r_m + margin_m, scene, tol)) return true;
   }
   return false;
 }
@@ -246,7 +282,7 @@ inline bool swept_contact(const Eigen::Matrix<S, 3, M>& p_BS0, const Eigen::Matr
         continue;
       }
       if (d0n - R > w.norm()) continue;  // cannot reach within the step
-      if (swept_min_gap<S>(d0, w, R) <= S(0)) return true;
+      if (!(swept_min_gap<S>(d0, w, R) > S(0))) return true;  // NaN counts as contact
     }
     if (swept_contact_static(p0, dp, r_m + margin_m, scene, dt_s)) return true;
   }

@@ -285,7 +285,7 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
   SolveResult<S> track_impl(const Target<S>& target, const JointVector& q_now, const SceneT* scene, S dt_s,
                             const Previous* prev, JointVector& q_cmd) noexcept {
     SolveResult<S> r;
-    if (!inputs_valid(target, q_now, scene) || !std::isfinite(dt_s) || !(dt_s > S(0))) {
+    if (!inputs_valid(target, q_now, scene) || !std::isfinite(dt_s) || !(dt_s >= static_cast<S>(solver_detail::kMinDt_s))) {
       solver_detail::make_safe<S, kDof>(q_now, Chain::kQMin, Chain::kQMax, q_cmd);
       r.status = Status::invalid_input;
       return r;

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "cfik/scene.hpp"
 #include "cfik/solver/params.hpp"
 #include "cfik/solver/task.hpp"
 
@@ -10,6 +11,9 @@ namespace cfik::solver_detail {
 
 inline constexpr double kRotationTolerance = 1e-6;  // |R^T R - I| entries
 inline constexpr int kMaxStallWindow = 32;
+// The shortest dt of a step (s): 1 / dt turns motion into velocities, and a smaller one
+// overflows them (then psi is NaN, which must never read as clear).
+inline constexpr double kMinDt_s = 1e-6;
 
 template <typename S>
 inline bool finite(S v) noexcept {
@@ -30,7 +34,8 @@ inline bool params_valid(const SolverParams<S>& p) noexcept {
          (p.track_warm_start == WarmStart::off || p.track_warm_start == WarmStart::always ||
           p.track_warm_start == WarmStart::after_miss) &&
          finite(p.track_warm_beta) && p.track_warm_beta > S(0) && p.track_warm_beta <= S(1) &&
-         finite(p.solve_dt_s) && p.solve_dt_s >= S(0) &&
+         finite(p.solve_dt_s) && (p.solve_dt_s == S(0) || p.solve_dt_s >= static_cast<S>(kMinDt_s)) &&
+         p.tau_s <= S(1e4) && p.nr_factor <= S(1e3) && p.margin_m <= S(1e3) &&
          finite(p.psi_clearance) && p.psi_clearance >= S(0);
 }
 
@@ -51,24 +56,29 @@ inline bool target_valid(const Target<S>& t, int n_points) noexcept {
   return true;
 }
 
-/// Every obstacle finite, radii and sizes > 0, poses orthonormal.
+/// Every obstacle finite and within the scene's bounds (scene.hpp: positions 1e4 m, sizes 1e3 m,
+/// speeds 1e3 m/s), radii and sizes > 0, poses orthonormal. The same rules as Scene's add
+/// (is_valid), checked again for scenes that are not a cfik::Scene.
 template <typename S, class SceneT>
 inline bool scene_valid(const SceneT& scene) noexcept {
   const S tol = static_cast<S>(kRotationTolerance);
+  const auto size_ok = [](S x) { return scene_detail::size_ok(x); };
   for (int i = 0; i < scene.sphere_count(); ++i) {
     const auto& o = scene.sphere(i);
-    if (!all_finite(o.p_B) || !all_finite(o.v_B) || !finite(o.radius_m) || !(o.radius_m > S(0))) return false;
+    if (!scene_detail::bounded(o.p_B, scene_detail::kMaxPosition_m) || !scene_detail::bounded(o.v_B, scene_detail::kMaxSpeed_mps) ||
+        !size_ok(o.radius_m))
+      return false;
   }
   for (int i = 0; i < scene.box_count(); ++i) {
     const auto& o = scene.box(i);
-    if (!all_finite(o.X_BO.p) || !is_rotation(o.X_BO.R, tol) || !all_finite(o.half_extents_m) ||
-        !(o.half_extents_m.minCoeff() > S(0)))
+    if (!scene_detail::bounded(o.X_BO.p, scene_detail::kMaxPosition_m) || !is_rotation(o.X_BO.R, tol) ||
+        !size_ok(o.half_extents_m.x()) || !size_ok(o.half_extents_m.y()) || !size_ok(o.half_extents_m.z()))
       return false;
   }
   for (int i = 0; i < scene.cylinder_count(); ++i) {
     const auto& o = scene.cylinder(i);
-    if (!all_finite(o.X_BO.p) || !is_rotation(o.X_BO.R, tol) || !finite(o.radius_m) || !finite(o.half_length_m) ||
-        !(o.radius_m > S(0)) || !(o.half_length_m > S(0)))
+    if (!scene_detail::bounded(o.X_BO.p, scene_detail::kMaxPosition_m) || !is_rotation(o.X_BO.R, tol) ||
+        !size_ok(o.radius_m) || !size_ok(o.half_length_m))
       return false;
   }
   return true;
