@@ -71,7 +71,7 @@ bool positive(S x) noexcept {
   return finite(x) && x > S(0);
 }
 // Bounds far beyond any workcell, below which psi and the swept checks cannot overflow (in
-// float as in double): positions (m), sizes (m), speeds (m/s). docs/collision.md, "Inputs".
+// float as in double): positions (m), sizes (m), speeds (m/s). docs/collision.md, section 4.
 inline constexpr double kMaxPosition_m = 1e4;
 inline constexpr double kMaxSize_m = 1e3;
 inline constexpr double kMaxSpeed_mps = 1e3;
