@@ -343,7 +343,7 @@ Result CspMaster::on_write(std::uint64_t, const JointCommand* commands) {
     // after a restart of the master, while another joint is not ready yet).
     std::int32_t target = target_live_[j] ? hold_target_[j] : d.position_actual;
     bool holding = true;
-    const bool following = d.state == Cia402State::operation_enabled && have_position_[j];
+    const bool following = d.state == Cia402State::operation_enabled;  // and it has reported (above)
     if (!following) {
       target = d.position_actual;  // not following: enabling must start where the drive is
     } else if (!any_unhealthy_) {

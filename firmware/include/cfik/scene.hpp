@@ -93,11 +93,18 @@ bool valid_rotation(const Mat3<S>& R) noexcept {
 
 }  // namespace scene_detail
 
+namespace scene_detail {
+// A sphere's position, velocity and radius (is_valid adds its owner).
+template <typename S>
+bool sphere_geometry_ok(const SphereObstacle<S>& s) noexcept {
+  return bounded(s.p_B, kMaxPosition_m) && bounded(s.v_B, kMaxSpeed_mps) && size_ok(s.radius_m);
+}
+}  // namespace scene_detail
+
 /// Validation rules of the scene, usable on their own. Real-time safe: yes.
 template <typename S>
 bool is_valid(const SphereObstacle<S>& s) noexcept {
-  return scene_detail::bounded(s.p_B, scene_detail::kMaxPosition_m) && scene_detail::bounded(s.v_B, scene_detail::kMaxSpeed_mps) &&
-         scene_detail::size_ok(s.radius_m) && s.owner >= -1;
+  return scene_detail::sphere_geometry_ok(s) && s.owner >= -1;
 }
 /// Real-time safe: yes.
 template <typename S>

@@ -44,6 +44,14 @@ constexpr double kStepTol_rad = 1e-12;                       // rounding on |q_c
 
 std::uint64_t at_us(int k) { return static_cast<std::uint64_t>(k) * kPeriodUs; }
 
+/// Runs cycles k .. k + n - 1 of `loop` (k advances) and returns a copy of the last report.
+template <class SceneT>
+Report run_cycles(Loop& loop, int& k, int n, const cfik::Target<double>& target, const SceneT& scene) {
+  Report last{};
+  for (const int end = k + n; k < end; ++k) last = loop.cycle(at_us(k), target, scene);
+  return last;
+}
+
 cfik::ControlLoopConfig<double> loop_config(bool avoidance = true) {
   cfik::ControlLoopConfig<double> c;
   c.period_us = kPeriodUs;
@@ -225,8 +233,7 @@ TEST(ControlLoop, BusFaultHoldsTheLastCommandNamesTheJointAndResumesAfterClearin
   EmptyScene scene;
   int k = 0;
   // Moving toward the target (not there yet after 10 cycles).
-  Report before{};
-  for (; k < 10; ++k) before = rig.loop.cycle(at_us(k), target, scene);
+  const Report before = run_cycles(rig.loop, k, 10, target, scene);
   ASSERT_EQ(before.status, cfik::Status::off_target);
   const Q q_last_cmd = before.q_command;
   // The LoopbackBus holds a faulted joint where it stands now: at what cycle 9 read, i.e. the
@@ -529,8 +536,7 @@ TEST(ControlLoop, MeasurementFarBeyondALimitIsRefusedAndTheArmHolds) {
   const auto target = target_of(goal_q());
   EmptyScene scene;
   int k = 0;
-  Report good{};
-  for (; k < 3; ++k) good = rig.loop.cycle(at_us(k), target, scene);
+  const Report good = run_cycles(rig.loop, k, 3, target, scene);
   ASSERT_EQ(good.status, cfik::Status::off_target);
   ASSERT_TRUE(good.sent);
   ASSERT_EQ(rig.bus.set_position_offset(1, 0.2), hal::Result::ok);
@@ -677,8 +683,8 @@ TEST(ControlLoop, NanMeasuredPositionIsABusErrorWithAFiniteCommand) {
     ASSERT_EQ(bus.configure(bus_config(start_q())), hal::Result::ok);
     ASSERT_EQ(bus.activate(), hal::Result::ok);
     Loop loop(bus, stopwatch, loop_config());
-    Report good{};
-    for (int k = 0; k < 3; ++k) good = loop.cycle(at_us(k), target, scene);
+    int k0 = 0;
+    const Report good = run_cycles(loop, k0, 3, target, scene);
     ASSERT_EQ(good.status, cfik::Status::off_target);
     bus.nan_joint = kNanJoint;
     for (int k = 3; k < 6; ++k) {
@@ -704,13 +710,12 @@ TEST(ControlLoop, AWriteTheBusRefusesIsAHoldAndTheLastAcceptedCommandStaysTheHol
   ASSERT_EQ(bus.configure(bus_config(start_q())), hal::Result::ok);
   ASSERT_EQ(bus.activate(), hal::Result::ok);
   Loop loop(bus, stopwatch, loop_config());
-  Report good{};
-  for (int k = 0; k < 3; ++k) good = loop.cycle(at_us(k), target, scene);
+  int k = 0;
+  const Report good = run_cycles(loop, k, 3, target, scene);
   ASSERT_EQ(good.status, cfik::Status::off_target);
   ASSERT_TRUE(good.sent);
   ASSERT_EQ(bus.writes, 3);
   bus.write_result = hal::Result::error;  // e.g. a tx failure
-  int k = 3;
   for (; k < 5; ++k) {
     const Report& rep = loop.cycle(at_us(k), target, scene);
     EXPECT_EQ(rep.bus, hal::Result::ok);

@@ -42,10 +42,9 @@ void check_map(const YAML::Node& n, const std::string& field, std::initializer_l
   }
 }
 
-// A list (possibly empty) for an optional section such as humans or boxes.
-const YAML::Node& list(const YAML::Node& n, const std::string& field) {
+// An optional section such as humans or boxes must be a list (possibly empty).
+void require_list(const YAML::Node& n, const std::string& field) {
   if (!n.IsSequence()) fail(n, field, "expected a list");
-  return n;
 }
 
 YAML::Node need(const YAML::Node& parent, const char* key, const std::string& field) {
@@ -281,13 +280,13 @@ Scenario scenario(const YAML::Node& root) {
     }
   }
   if (YAML::Node humans = root["humans"]) {
-    list(humans, "humans");
+    require_list(humans, "humans");
     for (std::size_t i = 0; i < humans.size(); ++i) s.humans.push_back(human(humans[i], "humans[" + std::to_string(i) + "]"));
   }
   if (YAML::Node st = root["static"]) {
     check_map(st, "static", {"boxes", "cylinders", "bodies"});
     if (YAML::Node boxes = st["boxes"]) {
-      list(boxes, "static.boxes");
+      require_list(boxes, "static.boxes");
       for (std::size_t i = 0; i < boxes.size(); ++i) {
         const std::string f = "static.boxes[" + std::to_string(i) + "]";
         check_map(boxes[i], f, {"name", "pose", "half_extents"});
@@ -300,7 +299,7 @@ Scenario scenario(const YAML::Node& root) {
       }
     }
     if (YAML::Node cyl = st["cylinders"]) {
-      list(cyl, "static.cylinders");
+      require_list(cyl, "static.cylinders");
       for (std::size_t i = 0; i < cyl.size(); ++i) {
         const std::string f = "static.cylinders[" + std::to_string(i) + "]";
         check_map(cyl[i], f, {"name", "pose", "radius", "half_length"});
@@ -314,7 +313,7 @@ Scenario scenario(const YAML::Node& root) {
       }
     }
     if (YAML::Node bodies = st["bodies"]) {
-      list(bodies, "static.bodies");
+      require_list(bodies, "static.bodies");
       for (std::size_t i = 0; i < bodies.size(); ++i) {
         const std::string f = "static.bodies[" + std::to_string(i) + "]";
         check_map(bodies[i], f, {"name", "model", "set", "pose", "ignore_arm_links_upto"});

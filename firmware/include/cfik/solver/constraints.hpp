@@ -63,6 +63,18 @@ inline S unsafe_if_not_finite(S psi) noexcept {
   return std::isfinite(psi) ? psi : std::numeric_limits<S>::infinity();
 }
 
+// Whether a sphere of radius rr that penetrates the static shape (signed distance sd, pose X_BO)
+// at p0 is deeper in it at the middle or the end of the step p0 -> p0 + dp: its signed gap smaller
+// by more than tol (NaN counts as deeper).
+template <typename S, class SignedDistance>
+inline bool deeper_in_static(const SignedDistance& sd, const Pose<S>& X_BO, const Vec3<S>& p0, const Vec3<S>& dp, S rr,
+                             S tol) noexcept {
+  Vec3<S> grad;
+  const auto gap = [&](const Vec3<S>& p) { return sd(Vec3<S>(X_BO.R.transpose() * (p - X_BO.p)), grad) - rr; };
+  const S g0 = gap(p0);
+  return !(gap(Vec3<S>(p0 + S(0.5) * dp)) >= g0 - tol) || !(gap(Vec3<S>(p0 + dp)) >= g0 - tol);
+}
+
 }  // namespace solver_detail
 
 /// psi of every (robot sphere, obstacle) pair inside the neighbour region.
@@ -163,50 +175,40 @@ inline void evaluate_constraints(const Eigen::Matrix<S, 3, M>& p_BS, const Eigen
 
 /// True when a sphere of radius rr (margin included) moving from p0 by dp during [0, dt_s]
 /// touches a static box or cylinder it did not touch at the start (through their VO with
-/// tau = dt_s, i.e. the swept segment).
+/// tau = dt_s, i.e. the swept segment). With `deeper_than_start` (the evading test), a shape the
+/// sphere already penetrates at the start counts too when the sphere is deeper in it at the middle
+/// or the end of the step (by more than tol): holding keeps a static penetration as it is.
 template <typename S, class SceneT>
-inline bool swept_contact_static(const Vec3<S>& p0, const Vec3<S>& dp, S rr, const SceneT& scene, S dt_s) noexcept {
+inline bool swept_contact_static(const Vec3<S>& p0, const Vec3<S>& dp, S rr, const SceneT& scene, S dt_s,
+                                 bool deeper_than_start = false, S tol = S(0)) noexcept {
   const S travel = dp.norm();
   const Vec3<S> v = dp / dt_s;
   const Vec3<S> zero = Vec3<S>::Zero();
   for (int i = 0; i < scene.box_count(); ++i) {
     const auto& o = scene.box(i);
     if ((p0 - o.X_BO.p).norm() - solver_detail::bounding_radius(o.half_extents_m) - rr > travel) continue;
-    if (vo::sphere_box(p0, rr, zero, o.X_BO, o.half_extents_m, dt_s).overlap) continue;
+    if (vo::sphere_box(p0, rr, zero, o.X_BO, o.half_extents_m, dt_s).overlap) {
+      if (deeper_than_start &&
+          solver_detail::deeper_in_static(vo::detail::BoxSignedDistance<S>{o.half_extents_m}, o.X_BO, p0, dp, rr, tol)) {
+        return true;
+      }
+      continue;
+    }
     if (!(vo::sphere_box(p0, rr, v, o.X_BO, o.half_extents_m, dt_s).value <= S(0))) return true;  // NaN: contact
   }
   for (int i = 0; i < scene.cylinder_count(); ++i) {
     const auto& o = scene.cylinder(i);
     const S bound = std::sqrt(o.radius_m * o.radius_m + o.half_length_m * o.half_length_m);
     if ((p0 - o.X_BO.p).norm() - bound - rr > travel) continue;
-    if (vo::sphere_cylinder(p0, rr, zero, o.X_BO, o.radius_m, o.half_length_m, dt_s).overlap) continue;
+    if (vo::sphere_cylinder(p0, rr, zero, o.X_BO, o.radius_m, o.half_length_m, dt_s).overlap) {
+      if (deeper_than_start &&
+          solver_detail::deeper_in_static(vo::detail::CylinderSignedDistance<S>{o.radius_m, o.half_length_m}, o.X_BO, p0,
+                                          dp, rr, tol)) {
+        return true;
+      }
+      continue;
+    }
     if (!(vo::sphere_cylinder(p0, rr, v, o.X_BO, o.radius_m, o.half_length_m, dt_s).value <= S(0))) return true;
-  }
-  return false;
-}
-
-/// True when a sphere of radius rr that already penetrates a static box or cylinder at p0 is
-/// deeper in it at the middle or at the end of the step p0 -> p1 (the signed gap smaller by more
-/// than tol). Holding keeps a static penetration as it is, so an evading step must not deepen it;
-/// swept_contact_static sees only new contacts.
-template <typename S, class SceneT>
-inline bool static_penetration_deeper(const Vec3<S>& p0, const Vec3<S>& p1, S rr, const SceneT& scene, S tol) noexcept {
-  const Vec3<S> mid = S(0.5) * (p0 + p1);
-  const auto deeper = [&](const auto& sd, const Pose<S>& X_BO) {
-    Vec3<S> grad;
-    const S g0 = sd(Vec3<S>(X_BO.R.transpose() * (p0 - X_BO.p)), grad) - rr;
-    if (g0 > S(0)) return false;  // not penetrating now: swept_contact_static's case
-    const S g_mid = sd(Vec3<S>(X_BO.R.transpose() * (mid - X_BO.p)), grad) - rr;
-    const S g1 = sd(Vec3<S>(X_BO.R.transpose() * (p1 - X_BO.p)), grad) - rr;
-    return !(g_mid >= g0 - tol) || !(g1 >= g0 - tol);  // NaN: deeper
-  };
-  for (int i = 0; i < scene.box_count(); ++i) {
-    const auto& o = scene.box(i);
-    if (deeper(vo::detail::BoxSignedDistance<S>{o.half_extents_m}, o.X_BO)) return true;
-  }
-  for (int i = 0; i < scene.cylinder_count(); ++i) {
-    const auto& o = scene.cylinder(i);
-    if (deeper(vo::detail::CylinderSignedDistance<S>{o.radius_m, o.half_length_m}, o.X_BO)) return true;
   }
   return false;
 }
@@ -225,7 +227,8 @@ inline S swept_min_gap(const Vec3<S>& d0, const Vec3<S>& w, S R) noexcept {
 /// True when the step p_BS0 -> p_BS1 makes some contact worse than holding (p_BS1 = p_BS0)
 /// would: against a sphere obstacle, a smallest gap over the step or a final gap that is
 /// negative and below holding's; against a static box or cylinder, any contact the sphere did not
-/// already have (holding never touches a static shape it does not touch). The acceptance test
+/// already have (holding never touches a static shape it does not touch), or a penetration it had
+/// made deeper at the middle or end of the step (holding keeps it as it is). The acceptance test
 /// of an evading step: when every step collides, the arm must still move away rather than be
 /// run into. Exact, no neighbour filter.
 template <typename S, int M, class SceneT>
@@ -251,8 +254,7 @@ inline bool swept_contact_worse_than_hold(const Eigen::Matrix<S, 3, M>& p_BS0, c
       if (!(step_min > S(0)) && !(step_min >= hold_min - tol)) return true;  // NaN: worse
       if (!(step_end > S(0)) && !(step_end >= hold_end - tol)) return true;
     }
-    if (swept_contact_static(p0, dp, r_m + margin_m, scene, dt_s)) return true;
-    if (static_penetration_deeper(p0, Vec3<S>(p_BS1.col(m)), r_m + margin_m, scene, tol)) return true;
+    if (swept_contact_static(p0, dp, r_m + margin_m, scene, dt_s, true, tol)) return true;
   }
   return false;
 }

@@ -56,30 +56,19 @@ inline bool target_valid(const Target<S>& t, int n_points) noexcept {
   return true;
 }
 
-/// Every obstacle finite and within the scene's bounds (scene.hpp: positions 1e4 m, sizes 1e3 m,
-/// speeds 1e3 m/s), radii and sizes > 0, poses orthonormal. The same rules as Scene's add
-/// (is_valid), checked again for scenes that are not a cfik::Scene.
+/// Every obstacle by Scene's own rules (scene.hpp, is_valid: finite and within the bounds
+/// positions 1e4 m, sizes 1e3 m, speeds 1e3 m/s, radii and sizes > 0, poses rotations), checked
+/// again for scenes that are not a cfik::Scene. A sphere's owner is not checked here.
 template <typename S, class SceneT>
 inline bool scene_valid(const SceneT& scene) noexcept {
-  const S tol = static_cast<S>(kRotationTolerance);
-  const auto size_ok = [](S x) { return scene_detail::size_ok(x); };
   for (int i = 0; i < scene.sphere_count(); ++i) {
-    const auto& o = scene.sphere(i);
-    if (!scene_detail::bounded(o.p_B, scene_detail::kMaxPosition_m) || !scene_detail::bounded(o.v_B, scene_detail::kMaxSpeed_mps) ||
-        !size_ok(o.radius_m))
-      return false;
+    if (!scene_detail::sphere_geometry_ok<S>(scene.sphere(i))) return false;
   }
   for (int i = 0; i < scene.box_count(); ++i) {
-    const auto& o = scene.box(i);
-    if (!scene_detail::bounded(o.X_BO.p, scene_detail::kMaxPosition_m) || !is_rotation(o.X_BO.R, tol) ||
-        !size_ok(o.half_extents_m.x()) || !size_ok(o.half_extents_m.y()) || !size_ok(o.half_extents_m.z()))
-      return false;
+    if (!is_valid<S>(scene.box(i))) return false;
   }
   for (int i = 0; i < scene.cylinder_count(); ++i) {
-    const auto& o = scene.cylinder(i);
-    if (!scene_detail::bounded(o.X_BO.p, scene_detail::kMaxPosition_m) || !is_rotation(o.X_BO.R, tol) ||
-        !size_ok(o.radius_m) || !size_ok(o.half_length_m))
-      return false;
+    if (!is_valid<S>(scene.cylinder(i))) return false;
   }
   return true;
 }
