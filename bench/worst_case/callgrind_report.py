@@ -10,7 +10,16 @@ Runs
 each dump's instruction count (its `summary:` line, else `totals:`) and label (`desc: Trigger:
 Client Request: <label>`), and prints markdown tables per arm and entry point, the adversarial
 corpus, the normal steps and the bound cases separately (corpus.hpp: the case name's prefix
-gives the group): count, median, p99 (nearest rank), max, max/median, and which case is the max.
+gives the group): count, median, p99, max, max/median, and which case is the max.
+
+Statistics: the median is the true median (the middle value; for an even count the mean of the
+two middle values); p99 is the nearest-rank percentile, the ceil(0.99 n)-th smallest of the n
+values (a measured value, no interpolation; for n < 100 it is the max).
+
+Exit status: 0 when cfik_worst_case exited 0; 1 when it did not (a contract violation, a crash,
+killed by a signal): the tables of the calls it made before it stopped are still printed, and
+stderr says they are of a partial corpus; 1 also for a labelled dump without an instruction
+count (no `summary:` or `totals:` line) and when there are no labelled dumps at all.
 
 Instruction counts (Ir) are deterministic for a given binary: they do not depend on the load of
 the machine, unlike wall-clock times. They are not times: cache misses, branch mispredictions
@@ -35,8 +44,13 @@ import time
 TRIGGER = "desc: Trigger: Client Request: "
 
 
+class DumpError(Exception):
+    """A callgrind dump that cannot be counted (the message names the file)."""
+
+
 def read_dump(path):
-    """(label, instructions) of one callgrind dump, or None for a dump not made by a request."""
+    """(label, instructions) of one callgrind dump, or None for a dump not made by a request.
+    Raises DumpError for a labelled dump without a `summary:` or `totals:` count."""
     label = None
     summary = None
     totals = None
@@ -45,17 +59,28 @@ def read_dump(path):
             if line.startswith(TRIGGER):
                 label = line[len(TRIGGER):].strip()
             elif line.startswith("summary:"):
-                summary = int(line.split()[1])
+                summary = parse_count(path, line)
                 break  # the header ends with summary:; totals: (if any) is at the end
     if summary is None:
         with open(path, "r", errors="replace") as f:
             for line in f:
                 if line.startswith("totals:"):
-                    totals = int(line.split()[1])
+                    totals = parse_count(path, line)
     if label is None:
         return None
     count = summary if summary is not None else totals
-    return (label, count if count is not None else 0)
+    if count is None:
+        raise DumpError("{}: dump '{}' has no summary: or totals: line (a truncated dump?)".format(path, label))
+    return (label, count)
+
+
+def parse_count(path, line):
+    """The first number (Ir) of a `summary:` or `totals:` line."""
+    fields = line.split()
+    try:
+        return int(fields[1])
+    except (IndexError, ValueError):
+        raise DumpError("{}: malformed line '{}'".format(path, line.strip()))
 
 
 def dump_number(path):
@@ -72,6 +97,7 @@ def group_of(case):
 
 
 def median(values):
+    """The true median (mean of the two middle values for an even count); 0 for no values."""
     v = sorted(values)
     n = len(v)
     if n == 0:
@@ -80,11 +106,21 @@ def median(values):
 
 
 def nearest_rank(values, p):
+    """Nearest-rank percentile: the ceil(p n)-th smallest of the n values (no interpolation)."""
     v = sorted(values)
     if not v:
         return 0
     k = max(1, int(-(-p * len(v) // 1)))  # ceil(p n)
     return v[min(k, len(v)) - 1]
+
+
+def describe_status(rc, failure):
+    """What an exit status of the measured program means, for a message."""
+    if rc < 0:
+        return "killed by signal {}".format(-rc)
+    if rc == 1:
+        return "exit status 1: " + failure
+    return "exit status {}".format(rc)
 
 
 def fmt_int(x):
@@ -133,13 +169,19 @@ def main():
     a = ap.parse_args()
     extra = a.args[1:] if a.args[:1] == ["--"] else a.args
     os.makedirs(a.out, exist_ok=True)
+    rc = 0
     if not a.parse_only:
-        run_valgrind(a.exe, a.out, extra)
+        rc = run_valgrind(a.exe, a.out, extra)
+    failed = "" if rc == 0 else "callgrind_report: {} {}".format(
+        os.path.basename(a.exe), describe_status(rc, "a contract violation"))
 
     dumps = sorted(glob.glob(os.path.join(a.out, "cg.out.*")), key=dump_number)
     rows = []
     for path in dumps:
-        d = read_dump(path)
+        try:
+            d = read_dump(path)
+        except DumpError as e:
+            sys.exit("callgrind_report: {}{}".format(e, "\n" + failed if failed else ""))
         if d is None:
             continue
         label, ir = d
@@ -148,7 +190,7 @@ def main():
             continue
         rows.append((parts[0], parts[1], parts[2], ir))
     if not rows:
-        sys.exit("callgrind_report: no labelled dumps in " + a.out)
+        sys.exit("callgrind_report: no labelled dumps in " + a.out + ("\n" + failed if failed else ""))
     calls = load_calls(a.out)
 
     tables = {}  # (arm, entry, group) -> [(ir, case)]
@@ -204,6 +246,10 @@ def main():
                 it = " {} it".format(info["iterations"]) if info else ""
                 items.append("`{}` {}{}".format(case, fmt_int(ir), it))
             print("- {}/{}/{}: {}".format(k[0], k[1], k[2], "; ".join(items)))
+    if failed:
+        print(failed + "; the tables above are of the {} calls it made before it stopped, not of the "
+              "whole corpus".format(len(rows)), file=sys.stderr)
+        return 1
     return 0
 
 

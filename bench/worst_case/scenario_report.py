@@ -12,8 +12,21 @@ For each scenario (default: the three paper_*.yaml of tools/scenarios), runs
 each call is the control loop's own call run again on its own, and calls.csv says it reproduced
 the loop's result), then prints
 markdown tables: per scenario and arm, and per arm model over all scenarios, the count, median,
-p99 (nearest rank), max and max/median of Ir per call, and how the calls split by iterations.
+p99, max and max/median of Ir per call, and how the calls split by iterations.
 The scenario steps are the "normal scenario steps" of docs/timing.md ("The paper's scenarios").
+
+Statistics (callgrind_report.median, .nearest_rank): the median is the true median (for an even
+count the mean of the two middle values); p99 is the nearest-rank percentile, the
+ceil(0.99 n)-th smallest of the n values (no interpolation; for n < 100 it is the max).
+
+A scenario without CFIK track calls (no CFIK arm: cfik_scenario_track exited 0 and wrote a
+calls.csv without rows and no dump) is listed as such ("No CFIK track calls counted") and the
+other scenarios are reported. Exit status 1 for a real failure only: cfik_scenario_track
+exiting non-zero (a call not reproduced, a bad scenario, a crash), a call whose `reproduced` is
+not 1, a dump without an instruction count, calls in calls.csv without dumps, or, with
+--parse-only, a scenario folder without calls.csv (never measured); the tables of what was
+measured are printed all the same. 0 otherwise, also when some or all scenarios have no CFIK
+calls.
 
 Standard library only; works with any python3 >= 3.6.
 
@@ -33,6 +46,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import callgrind_report as cg  # noqa: E402  (beside this file)
 
 PAPER = ["paper_a_human", "paper_b_dual_arm", "paper_c_three_arms"]
+FAILURE = "a call not reproduced"  # what cfik_scenario_track's exit status 1 means
 
 
 def run_valgrind(exe, scenario_path, out_dir, rate, track_iterations, fallback_iterations):
@@ -44,16 +58,22 @@ def run_valgrind(exe, scenario_path, out_dir, rate, track_iterations, fallback_i
         extra += ["--track-iterations", str(track_iterations)]
     if fallback_iterations >= 0:
         extra += ["--fallback-iterations", str(fallback_iterations)]
-    return cg.run_valgrind(exe, out_dir, extra, failure="a call not reproduced")
+    return cg.run_valgrind(exe, out_dir, extra, failure=FAILURE)
+
+
+def read_calls(out_dir):
+    """label -> row of OUT/<scenario>/calls.csv, or None when there is no calls.csv."""
+    path = os.path.join(out_dir, "calls.csv")
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        return {row["label"]: row for row in csv.DictReader(f)}
 
 
 def load(out_dir):
-    """[(scenario, arm, cycle, ir, csv row)] of one scenario's dumps."""
-    calls = {}
-    path = os.path.join(out_dir, "calls.csv")
-    if os.path.exists(path):
-        with open(path) as f:
-            calls = {row["label"]: row for row in csv.DictReader(f)}
+    """[(scenario, arm, cycle, ir, csv row)] of one scenario's dumps (callgrind_report.DumpError
+    for a dump without an instruction count)."""
+    calls = read_calls(out_dir) or {}
     rows = []
     for dump in sorted(glob.glob(os.path.join(out_dir, "cg.out.*")), key=cg.dump_number):
         d = cg.read_dump(dump)
@@ -120,15 +140,39 @@ def main():
     names = a.scenarios or PAPER
     failed = False
     all_rows = []
+    no_calls = []
     for name in names:
         path = name if name.endswith(".yaml") else os.path.join(root, "tools", "scenarios", name + ".yaml")
         out_dir = os.path.join(a.out, os.path.splitext(os.path.basename(path))[0])
         os.makedirs(out_dir, exist_ok=True)
+        rc = 0
         if not a.parse_only:
-            failed = run_valgrind(a.exe, path, out_dir, a.rate, a.track_iterations, a.fallback_iterations) != 0 or failed
-        rows = load(out_dir)
+            rc = run_valgrind(a.exe, path, out_dir, a.rate, a.track_iterations, a.fallback_iterations)
+            if rc != 0:
+                print("scenario_report: {}: {} {}".format(name, os.path.basename(a.exe), cg.describe_status(rc, FAILURE)),
+                      file=sys.stderr)
+                failed = True
+        try:
+            rows = load(out_dir)
+        except cg.DumpError as e:
+            print("scenario_report: {}: {}".format(name, e), file=sys.stderr)
+            failed = True
+            continue
         if not rows:
-            sys.exit("scenario_report: no labelled dumps in " + out_dir)
+            calls = read_calls(out_dir)
+            if rc != 0:
+                print("scenario_report: {}: no labelled dumps in {}".format(name, out_dir), file=sys.stderr)
+            elif calls is None:
+                print("scenario_report: {}: not measured (no calls.csv in {})".format(name, out_dir), file=sys.stderr)
+                failed = True
+            elif calls:
+                print("scenario_report: {}: calls.csv lists {} calls but {} has no labelled dumps".format(
+                    name, len(calls), out_dir), file=sys.stderr)
+                failed = True
+            else:  # a scenario without CFIK arms: nothing to count, not a failure
+                print("scenario_report: {}: no CFIK track calls".format(name), file=sys.stderr)
+                no_calls.append(name)
+            continue
         not_reproduced = sum(1 for r in rows if r[4] and r[4].get("reproduced") != "1")
         if not_reproduced:
             print("scenario_report: {} calls of {} did not reproduce the loop's call".format(not_reproduced, name),
@@ -137,7 +181,11 @@ def main():
         all_rows += rows
     rate = {r[4].get("rate_hz") for r in all_rows if r[4]}
     print("Instructions (Ir) per CFIK track call, callgrind, {} calls; control rate {} Hz.".format(
-        len(all_rows), ", ".join(sorted(rate))))
+        len(all_rows), ", ".join(sorted(rate)) or "-"))
+    if no_calls:
+        print("\nNo CFIK track calls counted: {}.".format(", ".join(no_calls)))
+    if not all_rows:
+        return 1 if failed else 0
     per_arm = {}
     for r in all_rows:
         per_arm.setdefault((r[0], r[1]), []).append(r)
@@ -146,6 +194,8 @@ def main():
     for r in all_rows:
         pooled.setdefault(("all", r[1]), []).append(r)
     table("Per arm over all the scenarios given:", pooled)
+    if failed:
+        print("scenario_report: failed (see above); the tables are of what was measured", file=sys.stderr)
     return 1 if failed else 0
 
 

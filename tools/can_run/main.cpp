@@ -43,18 +43,18 @@
 #include "cfik_bus_config/bus_config.hpp"
 #include "cfik_can_log/candump.hpp"
 #include "cfik_cell/cell.hpp"
+#include "cfik_cell/plots.hpp"
 #include "cfik_cell/report.hpp"
 #include "cfik_cell/scenario.hpp"
 #include "cfik_hal/canopen/csp_master.hpp"
 #include "cfik_hal/socketcan/socketcan_transport.hpp"
 
-#ifndef CFIK_SOURCE_DIR
-#define CFIK_SOURCE_DIR "."
-#endif
-
 extern char** environ;
 
 namespace {
+
+// The longest run recorded: 10^6 cycles (5.5 h at 50 Hz, 8.3 min at 2 kHz), about 0.4 GB of rows.
+constexpr std::size_t kMaxCycles = 1000000;
 
 namespace co = cfik::hal::canopen;
 using cfik::hal::JointBus;
@@ -87,11 +87,6 @@ int usage(const std::string& why = "") {
                "                    [--arm NAME] [--no-sim] [--no-plots] [--with-off] [--sim-lag-ms MS]\n"
                "                    [--sim-fault NODE:KIND[:ARG|:off]@SYNC]... [--drive-sim PATH] [--boot-timeout S]\n";
   return 2;
-}
-
-std::string python() {
-  if (const char* p = std::getenv("CFIK_PYTHON")) return p;
-  return std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
 }
 
 std::string self_dir() {
@@ -246,11 +241,12 @@ int main(int argc, char** argv) {
     } else if (a == "--duration") {
       if (!num(&duration) || duration <= 0) return usage("bad --duration");
     } else if (a == "--rate") {
-      if (!num(&rate) || rate <= 0 || rate > 2000) return usage("bad --rate (0 < HZ <= 2000)");
+      // The bus file's cycle_period_us range, 500 us .. 1 s.
+      if (!num(&rate) || rate < 1 || rate > 2000) return usage("bad --rate (1 <= HZ <= 2000)");
     } else if (a == "--sim-lag-ms") {
-      if (!num(&sim_lag_ms) || sim_lag_ms < 0) return usage("bad --sim-lag-ms");
+      if (!num(&sim_lag_ms) || sim_lag_ms < 0 || sim_lag_ms > 10000) return usage("bad --sim-lag-ms (0 <= MS <= 10000)");
     } else if (a == "--boot-timeout") {
-      if (!num(&boot_timeout_s) || boot_timeout_s <= 0) return usage("bad --boot-timeout");
+      if (!num(&boot_timeout_s) || boot_timeout_s <= 0 || boot_timeout_s > 3600) return usage("bad --boot-timeout (0 < S <= 3600)");
     } else if (a == "--no-plots") {
       plots = false;
     } else if (a == "--no-sim") {
@@ -280,10 +276,16 @@ int main(int argc, char** argv) {
   if (rate <= 0) rate = 1e6 / bus->cycle_period_us;  // the bus file's SYNC period
   scenario->rate_hz = rate;
   if (duration > 0) scenario->duration_s = duration;
+  // Every cycle is a row kept in memory; a run too long to hold is refused before any drive starts.
+  const double cycles = std::floor(scenario->duration_s * rate) + 1;
+  if (!(cycles <= static_cast<double>(kMaxCycles))) {
+    return usage("duration x rate is " + std::to_string(static_cast<long long>(cycles)) + " cycles; at most " +
+                 std::to_string(kMaxCycles) + " are recorded");
+  }
   const auto period_us = static_cast<std::uint64_t>(std::lround(1e6 / rate));
   if (period_us != bus->cycle_period_us) {
     std::cerr << "cfik_can_run: note: cycle " << period_us << " us, the bus file says " << bus->cycle_period_us
-              << " us (the drives measure the SYNC period, the rate given wins)\n";
+              << " us (the rate given wins; the drive simulator is given the same period)\n";
     bus->set_cycle_period_us(static_cast<std::uint32_t>(period_us));
   }
 
@@ -408,6 +410,7 @@ int main(int argc, char** argv) {
     }
   }
 
+  // Reserved before the first cycle so the loop never allocates (bounded by kMaxCycles above).
   const auto n_cycles = static_cast<std::size_t>(std::floor(scenario->duration_s * scenario->rate_hz)) + 1;
   std::vector<CycleRow> rows;
   rows.reserve(n_cycles + 16);
@@ -542,8 +545,8 @@ int main(int argc, char** argv) {
   }
   const auto& c = master.counters();
   std::ofstream js(out + "/bus_summary.json");
-  js << "{\n  \"interface\": \"" << iface << "\",\n  \"arm\": \"" << arm->name << "\",\n  \"bus_config\": \"" << bus->path
-     << "\",\n  \"period_us\": " << period_us << ",\n  \"cycles\": " << rows.size() << ",\n  \"ok_cycles\": " << ok_cycles
+  js << "{\n  \"interface\": " << cfik::cell::json_string(iface) << ",\n  \"arm\": " << cfik::cell::json_string(arm->name)
+     << ",\n  \"bus_config\": " << cfik::cell::json_string(bus->path) << ",\n  \"period_us\": " << period_us << ",\n  \"cycles\": " << rows.size() << ",\n  \"ok_cycles\": " << ok_cycles
      << ",\n  \"late_cycles\": " << late_cycles << ",\n  \"rephased_cycles\": " << restarts
      << ",\n  \"bringup_cycles\": " << bringup_cycles << ",\n  \"max_late_ms\": " << csv_num(max_late_us * 1e-3) << ",\n  \"lag_cycles\": " << best_lag
      << ",\n  \"mean_max_error_rad_by_lag\": [" << csv_num(lag_err[0]) << ", " << csv_num(lag_err[1]) << ", "
@@ -561,12 +564,9 @@ int main(int argc, char** argv) {
     std::cerr << "cfik_can_run: writing " << out << " failed\n";
     return 3;
   }
-  if (plots) {
-    const std::string cmd = python() + " \"" CFIK_SOURCE_DIR "/tools/plot/plot_run.py\" \"" + out + "\"";
-    if (std::system(cmd.c_str()) != 0) {
-      std::cerr << "cfik_can_run: plotting failed (" << cmd << "); needs python3-matplotlib\n";
-      return 3;
-    }
+  if (plots && !cfik::cell::draw_plots(out, error)) {
+    std::cerr << "cfik_can_run: " << error << "\n";
+    return 3;
   }
   std::cout << cfik::cell::summary_markdown(run, with_off ? &off : nullptr);
   std::printf("\nbus: %s, %zu cycles (%zu ok) after %llu bring-up cycles, %llu late (max %.1f ms, %llu re-phased), lag %d cycle(s), %llu SYNCs, "

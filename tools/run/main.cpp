@@ -12,24 +12,15 @@
 #include <string>
 
 #include "cfik_cell/cell.hpp"
+#include "cfik_cell/plots.hpp"
 #include "cfik_cell/report.hpp"
 #include "cfik_cell/scenario.hpp"
-
-#ifndef CFIK_SOURCE_DIR
-#define CFIK_SOURCE_DIR "."
-#endif
 
 namespace {
 
 int usage() {
   std::cerr << "usage: cfik_run SCENARIO.yaml --out DIR [--no-avoidance] [--no-plots]\n";
   return 2;
-}
-
-std::string python() {
-  if (const char* p = std::getenv("CFIK_PYTHON")) return p;
-  // Debian's python3 carries python3-matplotlib; a pyenv python3 on PATH usually does not.
-  return std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
 }
 
 }  // namespace
@@ -72,19 +63,25 @@ int main(int argc, char** argv) {
     off = cfik::cell::run_cell(*scenario, false, progress(", CFIK off"));
     std::fprintf(stderr, "\n");
   }
+  // A CFIK-off comparison left by an earlier run into the same folder is not this run's.
+  if (!avoidance) {
+    std::error_code ec;
+    std::filesystem::remove_all(out + "/no_avoidance", ec);
+    if (ec) {
+      std::cerr << "cfik_run: cannot remove the earlier " << out << "/no_avoidance: " << ec.message() << "\n";
+      return 3;
+    }
+  }
   if (!cfik::cell::write_traces(run, out, error) || (avoidance && !cfik::cell::write_traces(off, out + "/no_avoidance", error)) ||
       !cfik::cell::write_summary(run, avoidance ? &off : nullptr, out, error)) {
     std::cerr << "cfik_run: " << error << "\n";
     return 3;
   }
-  if (plots) {
-    const std::string cmd = python() + " \"" CFIK_SOURCE_DIR "/tools/plot/plot_run.py\" \"" + out + "\"";
-    if (std::system(cmd.c_str()) != 0) {
-      std::cerr << "cfik_run: plotting failed (" << cmd << "); needs python3-matplotlib\n";
-      return 3;
-    }
-  }
   std::cout << cfik::cell::summary_markdown(run, avoidance ? &off : nullptr);
   std::cout << "\nreport: " << out << "/summary.md\n";
+  if (plots && !cfik::cell::draw_plots(out, error)) {
+    std::cerr << "cfik_run: " << error << "\n";
+    return 3;
+  }
   return (run.collisions == 0 && run.limit_violations == 0) ? 0 : 1;
 }

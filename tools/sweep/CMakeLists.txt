@@ -1,8 +1,11 @@
+# The draws are a header library of their own, so tests can check them without running a sweep.
+add_library(cfik_sweep_draws INTERFACE)
+target_include_directories(cfik_sweep_draws INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 if(NOT CFIK_BUILD_PROGRAMS)
   return()
 endif()
 find_package(Threads REQUIRED)
 add_executable(cfik_sweep main.cpp)
-target_link_libraries(cfik_sweep PRIVATE cfik_cell Threads::Threads)
+target_link_libraries(cfik_sweep PRIVATE cfik_cell cfik_sweep_draws Threads::Threads)
 set_target_properties(cfik_sweep PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
 cfik_default_warnings(cfik_sweep)

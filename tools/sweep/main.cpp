@@ -8,8 +8,9 @@
 // possible and is redrawn (cfik_cell/free_floor.hpp); runs.csv counts the redraws per run.
 // --report-run R runs only run R of that sweep and writes cfik_run's full report of it into DIR
 // (traces, clearance, summary; plot it with tools/plot/plot_run.py): to look at a collision.
-// Exit status: 0 no collision and no limit violation, 1 otherwise, 2 bad arguments or a scenario
-// whose people are not on free floor.
+// Exit status: 0 no collision and no limit violation, 1 otherwise, 2 bad arguments, a scenario
+// whose people are not on free floor, or an output folder that cannot be written (or, for
+// --report-run, holds a sweep's runs.csv).
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -28,24 +29,11 @@
 #include "cfik_cell/free_floor.hpp"
 #include "cfik_cell/report.hpp"
 #include "cfik_cell/scenario.hpp"
+#include "cfik_sweep/draws.hpp"
 
 namespace {
 
-/// splitmix64: the same draws on every platform and standard library.
-struct Rng {
-  std::uint64_t s;
-  std::uint64_t next() {
-    std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * static_cast<double>(next() >> 11) * 0x1.0p-53; }
-};
-
-struct Draw {
-  double dx_m = 0, dy_m = 0, speed = 1, shift_s = 0, scale = 1, arm_time_scale = 1, arm_shift_s = 0;
-};
+using cfik::sweep::Draw;
 
 struct Outcome {
   Draw draw;
@@ -54,47 +42,14 @@ struct Outcome {
   double min_clearance_m = 0, max_ee_error_m = 0, step_us_median = 0;
 };
 
-cfik::cell::Scenario randomized(const cfik::cell::Scenario& base, const Draw& d, double rate_hz) {
-  cfik::cell::Scenario s = base;
-  s.rate_hz = rate_hz;
-  for (auto& h : s.humans) {
-    h.scale = d.scale;
-    for (auto& w : h.path) {
-      w.x_m += d.dx_m;
-      w.y_m += d.dy_m;
-      w.t_s = w.t_s / d.speed + d.shift_s;
-    }
-  }
-  for (auto& a : s.arms) {
-    if (a.cfik) continue;  // the CFIK arms keep their task; the others move at other times
-    for (auto& w : a.path) w.t_s = w.t_s * d.arm_time_scale + d.arm_shift_s;
-    if (!a.path.empty() && a.path.front().t_s < 0) {
-      const double lead = -a.path.front().t_s;
-      for (auto& w : a.path) w.t_s += lead;
-    }
-  }
-  return s;
-}
-
-double draw_in(Rng& rng, const cfik::cell::Range& r) { return rng.uniform(r.lo, r.hi); }
-
-Draw draw_once(Rng& rng, const cfik::cell::SweepSpec& sp) {
-  Draw d;
-  d.dx_m = draw_in(rng, sp.dx_m);
-  d.dy_m = draw_in(rng, sp.dy_m);
-  d.speed = draw_in(rng, sp.speed);
-  d.shift_s = draw_in(rng, sp.shift_s);
-  d.scale = draw_in(rng, sp.scale);
-  d.arm_time_scale = draw_in(rng, sp.arm_time_scale);
-  d.arm_shift_s = draw_in(rng, sp.arm_shift_s);
-  return d;
-}
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const auto i = static_cast<std::size_t>(std::round(p * static_cast<double>(v.size() - 1)));
-  return v[i];
+// Writes text to path; false (with a message on stderr) when it could not be written whole.
+bool write_text(const std::string& path, const std::string& text) {
+  std::ofstream f(path);
+  f << text;
+  f.close();
+  if (f) return true;
+  std::cerr << "cfik_sweep: cannot write " << path << "\n";
+  return false;
 }
 
 }  // namespace
@@ -152,9 +107,9 @@ int main(int argc, char** argv) {
                   << " keeps the people on free floor; narrow the scenario's sweep ranges\n";
         return 2;
       }
-      Rng rng{seed * 0x100000001B3ull + static_cast<std::uint64_t>(r) + static_cast<std::uint64_t>(attempt) * 0x9E3779B97F4A7C15ull};
-      o.draw = draw_once(rng, base->sweep);
-      if (base->humans.empty() || cfik::cell::free_floor_gap(randomized(*base, o.draw, rate_hz), check_dt_s).min_gap_m >= 0.0) break;
+      cfik::sweep::Rng rng = cfik::sweep::attempt_rng(seed, static_cast<std::uint64_t>(r), static_cast<std::uint64_t>(attempt));
+      o.draw = cfik::sweep::draw_once(rng, base->sweep);
+      if (base->humans.empty() || cfik::cell::free_floor_gap(cfik::sweep::randomized(*base, o.draw, rate_hz), check_dt_s).min_gap_m >= 0.0) break;
       ++o.redraws;
     }
   }
@@ -163,8 +118,13 @@ int main(int argc, char** argv) {
       std::cerr << "cfik_sweep: --report-run must be below --runs\n";
       return 2;
     }
+    // The report's summary.json would replace the sweep's and leave its runs.csv beside traces.
+    if (std::filesystem::exists(out + "/runs.csv")) {
+      std::cerr << "cfik_sweep: " << out << " holds a sweep's results (runs.csv); give --report-run another --out\n";
+      return 2;
+    }
     const Draw& d = outcomes[static_cast<std::size_t>(report_run)].draw;
-    const cfik::cell::Scenario sc = randomized(*base, d, rate_hz);
+    const cfik::cell::Scenario sc = cfik::sweep::randomized(*base, d, rate_hz);
     const cfik::cell::RunResult res = cfik::cell::run_cell(sc, true);
     std::string err;
     if (!cfik::cell::write_traces(res, out, err) || !cfik::cell::write_summary(res, nullptr, out, err)) {
@@ -179,7 +139,7 @@ int main(int argc, char** argv) {
   auto worker = [&]() {
     for (long r = next++; r < runs; r = next++) {
       Outcome& o = outcomes[static_cast<std::size_t>(r)];
-      const cfik::cell::RunResult res = cfik::cell::run_cell(randomized(*base, o.draw, rate_hz), true);
+      const cfik::cell::RunResult res = cfik::cell::run_cell(cfik::sweep::randomized(*base, o.draw, rate_hz), true);
       o.collisions = res.collisions;
       o.limit_violations = res.limit_violations;
       o.holds = res.holds;
@@ -199,8 +159,13 @@ int main(int argc, char** argv) {
   for (auto& t : pool) t.join();
   std::fprintf(stderr, "\n");
 
-  std::filesystem::create_directories(out);
-  std::ofstream csv(out + "/runs.csv");
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) {
+    std::cerr << "cfik_sweep: cannot create " << out << ": " << ec.message() << "\n";
+    return 2;
+  }
+  std::ostringstream csv;
   csv << "run,redraws,dx_m,dy_m,speed,shift_s,scale,arm_time_scale,arm_shift_s,collisions,limit_violations,holds,min_clearance_m,max_ee_error_m,step_us_median\n";
   int collisions = 0, violations = 0, holds = 0, runs_with_holds = 0;
   long redraws = 0;
@@ -210,7 +175,7 @@ int main(int argc, char** argv) {
     const Outcome& o = outcomes[static_cast<std::size_t>(r)];
     csv << r << "," << o.redraws << "," << o.draw.dx_m << "," << o.draw.dy_m << "," << o.draw.speed << "," << o.draw.shift_s << "," << o.draw.scale << ","
         << o.draw.arm_time_scale << "," << o.draw.arm_shift_s << "," << o.collisions << "," << o.limit_violations << "," << o.holds << ","
-        << o.min_clearance_m << "," << o.max_ee_error_m << "," << o.step_us_median << "\n";
+        << cfik::cell::json_number(o.min_clearance_m) << "," << o.max_ee_error_m << "," << cfik::cell::json_number(o.step_us_median) << "\n";
     collisions += o.collisions;
     violations += o.limit_violations;
     holds += o.holds;
@@ -221,14 +186,14 @@ int main(int argc, char** argv) {
     if (o.collisions > 0) colliding.push_back(r);
   }
   std::ostringstream j;
-  j << "{\n  \"scenario\": \"" << base->name << "\",\n  \"runs\": " << runs << ",\n  \"seed\": " << seed << ",\n  \"rate_hz\": " << rate_hz
+  j << "{\n  \"scenario\": " << cfik::cell::json_string(base->name) << ",\n  \"runs\": " << runs << ",\n  \"seed\": " << seed << ",\n  \"rate_hz\": " << rate_hz
     << ",\n  \"collisions\": " << collisions << ",\n  \"runs_with_collision\": " << colliding.size() << ",\n  \"limit_violations\": " << violations
-    << ",\n  \"redrawn_off_free_floor\": " << redraws << ",\n  \"holds\": " << holds << ",\n  \"runs_with_holds\": " << runs_with_holds << ",\n  \"min_clearance_m\": " << percentile(clearance, 0.0)
-    << ",\n  \"max_ee_error_m\": {\"p50\": " << percentile(ee, 0.5) << ", \"p90\": " << percentile(ee, 0.9) << ", \"p99\": " << percentile(ee, 0.99)
-    << ", \"max\": " << percentile(ee, 1.0) << "},\n  \"colliding_runs\": [";
+    << ",\n  \"redrawn_off_free_floor\": " << redraws << ",\n  \"holds\": " << holds << ",\n  \"runs_with_holds\": " << runs_with_holds << ",\n  \"min_clearance_m\": " << cfik::cell::json_number(cfik::sweep::percentile(clearance, 0.0))
+    << ",\n  \"max_ee_error_m\": {\"p50\": " << cfik::cell::json_number(cfik::sweep::percentile(ee, 0.5)) << ", \"p90\": " << cfik::cell::json_number(cfik::sweep::percentile(ee, 0.9)) << ", \"p99\": " << cfik::cell::json_number(cfik::sweep::percentile(ee, 0.99))
+    << ", \"max\": " << cfik::cell::json_number(cfik::sweep::percentile(ee, 1.0)) << "},\n  \"colliding_runs\": [";
   for (std::size_t i = 0; i < colliding.size() && i < 50; ++i) j << (i ? ", " : "") << colliding[i];
   j << "]\n}\n";
-  std::ofstream(out + "/summary.json") << j.str();
+  if (!write_text(out + "/runs.csv", csv.str()) || !write_text(out + "/summary.json", j.str())) return 2;
   std::cout << j.str();
   return (collisions == 0 && violations == 0) ? 0 : 1;
 }

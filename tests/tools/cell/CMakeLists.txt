@@ -10,3 +10,4 @@ cfik_add_gtest(cell_test_free_floor SOURCES free_floor_test.cpp LIBS cfik_cell L
 target_compile_definitions(cell_test_free_floor PRIVATE CFIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 cfik_add_gtest(cell_test_track_replay SOURCES track_replay_test.cpp LIBS cfik_cell LABELS unit)
 target_compile_definitions(cell_test_track_replay PRIVATE CFIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+cfik_add_gtest(cell_test_report SOURCES report_test.cpp LIBS cfik_cell LABELS unit)

@@ -184,3 +184,21 @@ TEST(ScenarioLoader, MissingFile) {
   EXPECT_FALSE(cfik::cell::load_scenario("/nonexistent/x.yaml", error).has_value());
   EXPECT_NE(error.find("cannot read"), std::string::npos) << error;
 }
+
+// Names become file names, CSV columns, JSON strings and "<arm>-<name>" pair names: a quote,
+// comma, slash or dash would break one of those, and a repeated name gives two equal columns.
+TEST(ScenarioLoader, NamesAreIdentifiersAndUnique) {
+  const std::string base(kMinimal);
+  expect_error(replaced(base, "name: t\n", "name: \"paper \\\"a\\\"\"\n"), "1", "name", "only letters, digits and '_'");
+  expect_error(replaced(base, "  - name: a\n", "  - name: a/b\n"), "5", "arms[0].name", "only letters, digits and '_'");
+  expect_error(replaced(base, "  - name: a\n", "  - name: \"a,b\"\n"), "5", "arms[0].name", "only letters, digits and '_'");
+  expect_error(replaced(base, "  - name: a\n", "  - name: a-b\n"), "5", "arms[0].name", "only letters, digits and '_'");
+  expect_error(replaced(base, "  - name: a\n", "  - name: \"\"\n"), "5", "arms[0].name", "1 to 64 characters");
+  const std::string box = "  - {name: t1, pose: {xyz: [1, 0, 0]}, half_extents: [0.1, 0.1, 0.1]}\n";
+  expect_error(base + "static:\n  boxes:\n" + box + box, "16", "static.boxes[1].name", "duplicate name 't1'");
+  expect_error(base + "static:\n  cylinders:\n    - {name: a, pose: {xyz: [1, 0, 0]}, radius: 0.1, half_length: 0.1}\n", "15",
+               "static.cylinders[0].name", "duplicate name 'a'");
+  std::string error;
+  const auto ok = cfik::cell::load_scenario(write_temp("ok.yaml", base + "static:\n  boxes:\n" + box), error);
+  EXPECT_TRUE(ok.has_value()) << error;
+}

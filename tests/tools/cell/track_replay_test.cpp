@@ -85,7 +85,9 @@ TEST(TrackReplay, ReRunsEveryWarmStartedCallExactly) {
     probed[arm].push_back({replay.status(), replay.iterations(), replay.reproduced()});
   };
   const cfik::cell::RunResult warm = cfik::cell::run_cell(sc, true, {}, {}, {}, probe);
-  const cfik::cell::RunResult cold = cfik::cell::run_cell(three_arms(), true);
+  cfik::cell::Scenario off = three_arms();
+  off.track_warm_start = 0;  // cfik::WarmStart::off (the default, `always`, is a warm start too)
+  const cfik::cell::RunResult cold = cfik::cell::run_cell(off, true);
   int calls = 0, changed = 0;
   for (std::size_t a = 0; a < sc.arms.size(); ++a) {
     const auto& trace = warm.arm_traces[a];

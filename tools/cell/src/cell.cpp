@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "cfik_cell/geometry.hpp"
@@ -41,7 +42,7 @@ void spheres_at(const ArmRuntime& a, const SphereSetView& set, const std::vector
 }
 
 double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
   std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
   return v[v.size() / 2];
 }
@@ -152,7 +153,7 @@ RunResult run_cell(const Scenario& sc, bool avoidance, const std::function<void(
   std::vector<std::vector<Sphere>> human_avoid(humans.size()), human_clear(humans.size());
   std::vector<std::vector<Sphere>> arm_clear(arms.size());
   std::vector<double> step_times;
-  bool overflow_noted = false;
+  std::vector<bool> overflow_noted(arms.size(), false);
 
   for (std::size_t k = 0; k < n_cycles; ++k) {
     const double t = static_cast<double>(k) * dt;
@@ -189,14 +190,14 @@ RunResult run_cell(const Scenario& sc, bool avoidance, const std::function<void(
       }
       for (const auto& b : sc.boxes) ok = a.ctl->add_box(X_BW * b.pose.isometry(), b.half_extents_m) && ok;
       for (const auto& c : sc.cylinders) ok = a.ctl->add_cylinder(X_BW * c.pose.isometry(), c.radius_m, c.half_length_m) && ok;
-      if (!ok && !overflow_noted) {
+      if (!ok && !overflow_noted[i]) {
         res.notes.push_back("the scene of arm " + a.spec->name + " refused obstacles (capacity or invalid input): its solver did not see all of them");
-        overflow_noted = true;
+        overflow_noted[i] = true;
       }
       // The target is where the path wants the end-effector at the end of this step.
       const Eigen::Isometry3d X_BT = X_BW * a.path->pose_W(t + dt);
       const CycleOutput out = a.ctl->cycle(now_us, X_BT);
-      if (a.spec->cfik || !avoidance) step_times.push_back(out.step_us);
+      if (a.spec->cfik) step_times.push_back(out.step_us);  // the same arms in the CFIK-off run
       if (out.hold) ++res.holds;
 
       // Ground truth: the simulated joints now sit at the configuration of time t.
@@ -256,7 +257,7 @@ RunResult run_cell(const Scenario& sc, bool avoidance, const std::function<void(
       row.push_back(c);
     };
     auto min_sets = [](const std::vector<Sphere>& a, const std::vector<Sphere>& b, int ignore_a_upto) {
-      double m = 1e9;
+      double m = std::numeric_limits<double>::infinity();
       for (const auto& x : a) {
         if (x.link >= 0 && x.link <= ignore_a_upto) continue;
         for (const auto& y : b) m = std::min(m, sphere_gap(x.p, x.r, y.p, y.r));
@@ -267,12 +268,12 @@ RunResult run_cell(const Scenario& sc, bool avoidance, const std::function<void(
       for (std::size_t j = i + 1; j < arms.size(); ++j) record(min_sets(arm_clear[i], arm_clear[j], -1));
       for (std::size_t h = 0; h < humans.size(); ++h) record(min_sets(arm_clear[i], human_clear[h], -1));
       for (const auto& b : sc.boxes) {
-        double m = 1e9;
+        double m = std::numeric_limits<double>::infinity();
         for (const auto& x : arm_clear[i]) m = std::min(m, point_box_signed_distance(x.p, b.pose.isometry(), b.half_extents_m) - x.r);
         record(m);
       }
       for (const auto& c : sc.cylinders) {
-        double m = 1e9;
+        double m = std::numeric_limits<double>::infinity();
         for (const auto& x : arm_clear[i]) {
           m = std::min(m, point_cylinder_signed_distance(x.p, c.pose.isometry(), c.radius_m, c.half_length_m) - x.r);
         }
@@ -296,7 +297,7 @@ RunResult run_cell(const Scenario& sc, bool avoidance, const std::function<void(
                         std::to_string(floor.t_s) + " s): the path is not on free floor");
   }
   res.step_us_median = median(step_times);
-  res.step_us_max = step_times.empty() ? 0.0 : *std::max_element(step_times.begin(), step_times.end());
+  if (!step_times.empty()) res.step_us_max = *std::max_element(step_times.begin(), step_times.end());
   return res;
 }
 

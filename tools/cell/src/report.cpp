@@ -17,17 +17,19 @@ bool write_file(const std::string& path, const std::string& text, std::string& e
     return false;
   }
   f << text;
-  return static_cast<bool>(f);
+  f.close();
+  if (!f) {
+    error = "writing " + path + " failed";
+    return false;
+  }
+  return true;
 }
 
-std::string num(double v, int precision = 6) {
-  if (!std::isfinite(v)) return "null";
-  std::ostringstream s;
-  s << std::setprecision(precision) << v;
-  return s.str();
-}
+std::string num(double v, int precision = 6) { return json_number(v, precision); }
 
+// For a person: "n/a" where there was no sample (not the 1e9 or 0 a missing value used to read).
 std::string fixed(double v, int digits) {
+  if (!std::isfinite(v)) return "n/a";
   std::ostringstream s;
   s << std::fixed << std::setprecision(digits) << v;
   return s.str();
@@ -46,7 +48,7 @@ std::string metrics_json(const RunResult& r, const std::string& indent) {
   j << indent << "\"pairs\": [";
   for (std::size_t i = 0; i < r.pairs.size(); ++i) {
     const auto& p = r.pairs[i];
-    j << (i ? ", " : "") << "{\"pair\": \"" << p.name << "\", \"min_clearance_m\": " << num(p.min_clearance_m)
+    j << (i ? ", " : "") << "{\"pair\": " << json_string(p.name) << ", \"min_clearance_m\": " << num(p.min_clearance_m)
       << ", \"t_min_s\": " << num(p.t_min_s) << ", \"collisions\": " << p.collision_events << "}";
   }
   j << "]";
@@ -54,6 +56,31 @@ std::string metrics_json(const RunResult& r, const std::string& indent) {
 }
 
 }  // namespace
+
+std::string json_number(double v, int precision) {
+  if (!std::isfinite(v)) return "null";
+  std::ostringstream s;
+  s << std::setprecision(precision) << v;
+  return s.str();
+}
+
+std::string json_string(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (u < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", u);
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
 
 bool write_traces(const RunResult& run, const std::string& dir, std::string& error) {
   std::error_code ec;
@@ -109,13 +136,13 @@ bool write_traces(const RunResult& run, const std::string& dir, std::string& err
 
 std::string summary_json(const RunResult& run, const RunResult* off) {
   std::ostringstream j;
-  j << "{\n  \"scenario\": \"" << run.scenario << "\",\n  \"rate_hz\": " << num(run.rate_hz) << ",\n  \"duration_s\": "
+  j << "{\n  \"scenario\": " << json_string(run.scenario) << ",\n  \"rate_hz\": " << num(run.rate_hz) << ",\n  \"duration_s\": "
     << num(run.duration_s) << ",\n  \"arms\": [";
-  for (std::size_t i = 0; i < run.arm_names.size(); ++i) j << (i ? ", " : "") << "\"" << run.arm_names[i] << "\"";
+  for (std::size_t i = 0; i < run.arm_names.size(); ++i) j << (i ? ", " : "") << json_string(run.arm_names[i]);
   j << "],\n" << metrics_json(run, "  ");
   if (off) j << ",\n  \"no_avoidance\": {\n" << metrics_json(*off, "    ") << "\n  }";
   j << ",\n  \"notes\": [";
-  for (std::size_t i = 0; i < run.notes.size(); ++i) j << (i ? ", " : "") << "\"" << run.notes[i] << "\"";
+  for (std::size_t i = 0; i < run.notes.size(); ++i) j << (i ? ", " : "") << json_string(run.notes[i]);
   j << "]\n}\n";
   return j.str();
 }

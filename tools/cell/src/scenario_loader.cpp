@@ -85,6 +85,18 @@ std::string text(const YAML::Node& n, const std::string& field) {
   return n.Scalar();
 }
 
+// A name that becomes a file name (<arm>.csv), a CSV column and a pair name "<arm>-<other>":
+// letters, digits and '_' only, so it needs no quoting anywhere and "a-b" pairs cannot collide.
+std::string identifier(const YAML::Node& n, const std::string& field) {
+  const std::string v = text(n, field);
+  if (v.empty() || v.size() > 64) fail(n, field, "must have 1 to 64 characters");
+  for (const char c : v) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+    if (!ok) fail(n, field, "'" + v + "': use only letters, digits and '_'");
+  }
+  return v;
+}
+
 std::vector<double> numbers(const YAML::Node& n, const std::string& field, std::size_t length) {
   if (!n.IsSequence()) fail(n, field, "expected a list");
   if (length != 0 && n.size() != length) {
@@ -119,7 +131,7 @@ void check_times(const YAML::Node& list, const std::vector<double>& times, const
 ArmSpec arm(const YAML::Node& n, const std::string& field) {
   check_map(n, field, {"name", "model", "avoidance_set", "clearance_set", "mode", "base", "start_q", "lag_s", "max_ee_error_m", "path"});
   ArmSpec a;
-  a.name = text(need(n, "name", field), field + ".name");
+  a.name = identifier(need(n, "name", field), field + ".name");
   a.model = text(need(n, "model", field), field + ".model");
   const ArmModelInfo* info = find_arm_model(a.model);
   if (info == nullptr) fail(n["model"], field + ".model", "unknown arm model '" + a.model + "' (" + arm_model_names() + ")");
@@ -178,7 +190,7 @@ ArmSpec arm(const YAML::Node& n, const std::string& field) {
 HumanSpec human(const YAML::Node& n, const std::string& field) {
   check_map(n, field, {"name", "avoidance_set", "clearance_set", "floor_z", "scale", "path"});
   HumanSpec h;
-  h.name = text(need(n, "name", field), field + ".name");
+  h.name = identifier(need(n, "name", field), field + ".name");
   if (n["avoidance_set"]) h.avoidance_set = text(n["avoidance_set"], field + ".avoidance_set");
   if (n["clearance_set"]) h.clearance_set = text(n["clearance_set"], field + ".clearance_set");
   for (const std::string* s : {&h.avoidance_set, &h.clearance_set}) {
@@ -234,7 +246,7 @@ Scenario scenario(const YAML::Node& root) {
   Scenario s;
   if (!root.IsMap()) fail(root, "file", "expected a mapping at the top level");
   check_map(root, "", {"name", "description", "rate_hz", "duration_s", "solver", "sweep", "arms", "humans", "static"});
-  s.name = text(need(root, "name", ""), "name");
+  s.name = identifier(need(root, "name", ""), "name");
   if (root["description"]) s.description = text(root["description"], "description");
   s.rate_hz = number(need(root, "rate_hz", ""), "rate_hz");
   if (!(s.rate_hz >= 1.0 && s.rate_hz <= 10000.0)) fail(root["rate_hz"], "rate_hz", "must be in [1, 10000]");
@@ -269,10 +281,15 @@ Scenario scenario(const YAML::Node& root) {
   if (YAML::Node sw = root["sweep"]) s.sweep = sweep_spec(sw);
   const YAML::Node arms = need(root, "arms", "");
   if (!arms.IsSequence() || arms.size() == 0) fail(arms, "arms", "expected a non-empty list");
+  // Arms, people and static obstacles share one namespace: the report's pairs and columns are
+  // named "<arm>-<name>".
   std::set<std::string> names;
+  auto unique = [&](const YAML::Node& n, const std::string& name, const std::string& field) {
+    if (!names.insert(name).second) fail(n["name"], field + ".name", "duplicate name '" + name + "'");
+  };
   for (std::size_t i = 0; i < arms.size(); ++i) {
     s.arms.push_back(arm(arms[i], "arms[" + std::to_string(i) + "]"));
-    if (!names.insert(s.arms.back().name).second) fail(arms[i], "arms[" + std::to_string(i) + "].name", "duplicate name");
+    unique(arms[i], s.arms.back().name, "arms[" + std::to_string(i) + "]");
     // The report writes <arm>.csv next to these files.
     static const std::set<std::string> reserved = {"clearance", "humans", "static", "summary", "no_avoidance"};
     if (reserved.count(s.arms.back().name) != 0) {
@@ -281,7 +298,10 @@ Scenario scenario(const YAML::Node& root) {
   }
   if (YAML::Node humans = root["humans"]) {
     require_list(humans, "humans");
-    for (std::size_t i = 0; i < humans.size(); ++i) s.humans.push_back(human(humans[i], "humans[" + std::to_string(i) + "]"));
+    for (std::size_t i = 0; i < humans.size(); ++i) {
+      s.humans.push_back(human(humans[i], "humans[" + std::to_string(i) + "]"));
+      unique(humans[i], s.humans.back().name, "humans[" + std::to_string(i) + "]");
+    }
   }
   if (YAML::Node st = root["static"]) {
     check_map(st, "static", {"boxes", "cylinders", "bodies"});
@@ -291,10 +311,11 @@ Scenario scenario(const YAML::Node& root) {
         const std::string f = "static.boxes[" + std::to_string(i) + "]";
         check_map(boxes[i], f, {"name", "pose", "half_extents"});
         BoxSpec b;
-        b.name = text(need(boxes[i], "name", f), f + ".name");
+        b.name = identifier(need(boxes[i], "name", f), f + ".name");
         b.pose = pose(need(boxes[i], "pose", f), f + ".pose");
         b.half_extents_m = vec3(need(boxes[i], "half_extents", f), f + ".half_extents");
         if (b.half_extents_m.minCoeff() <= 0) fail(boxes[i]["half_extents"], f + ".half_extents", "must be > 0");
+        unique(boxes[i], b.name, f);
         s.boxes.push_back(b);
       }
     }
@@ -304,11 +325,12 @@ Scenario scenario(const YAML::Node& root) {
         const std::string f = "static.cylinders[" + std::to_string(i) + "]";
         check_map(cyl[i], f, {"name", "pose", "radius", "half_length"});
         CylinderSpec c;
-        c.name = text(need(cyl[i], "name", f), f + ".name");
+        c.name = identifier(need(cyl[i], "name", f), f + ".name");
         c.pose = pose(need(cyl[i], "pose", f), f + ".pose");
         c.radius_m = number(need(cyl[i], "radius", f), f + ".radius");
         c.half_length_m = number(need(cyl[i], "half_length", f), f + ".half_length");
         if (c.radius_m <= 0 || c.half_length_m <= 0) fail(cyl[i], f, "radius and half_length must be > 0");
+        unique(cyl[i], c.name, f);
         s.cylinders.push_back(c);
       }
     }
@@ -318,7 +340,7 @@ Scenario scenario(const YAML::Node& root) {
         const std::string f = "static.bodies[" + std::to_string(i) + "]";
         check_map(bodies[i], f, {"name", "model", "set", "pose", "ignore_arm_links_upto"});
         BodySpec b;
-        b.name = text(need(bodies[i], "name", f), f + ".name");
+        b.name = identifier(need(bodies[i], "name", f), f + ".name");
         b.model = text(need(bodies[i], "model", f), f + ".model");
         b.set = text(need(bodies[i], "set", f), f + ".set");
         if (find_body_set(b.model, b.set) == nullptr) fail(bodies[i], f, "unknown body model/set '" + b.model + "/" + b.set + "'");
@@ -326,6 +348,7 @@ Scenario scenario(const YAML::Node& root) {
         if (bodies[i]["ignore_arm_links_upto"]) {
           b.ignore_arm_links_upto = integer(bodies[i]["ignore_arm_links_upto"], f + ".ignore_arm_links_upto", -1, 64);
         }
+        unique(bodies[i], b.name, f);
         s.bodies.push_back(b);
       }
     }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,7 +32,7 @@ struct ArmTraceRow {
 /// A pair of bodies whose clearance the report tracks.
 struct BodyPair {
   std::string name;  ///< "right-person", "right-left", "right-table", ...
-  double min_clearance_m = 1e9;
+  double min_clearance_m = std::numeric_limits<double>::infinity();  ///< +inf: no sphere was compared
   double t_min_s = 0.0;
   int collision_events = 0;  ///< entries into overlap
   int collision_cycles = 0;
@@ -61,9 +62,11 @@ struct RunResult {
   int collisions = 0;
   int limit_violations = 0;
   int holds = 0;
-  double min_clearance_m = 1e9;
+  double min_clearance_m = std::numeric_limits<double>::infinity();  ///< over the pairs; +inf: none
   double max_ee_error_m = 0.0;
-  double step_us_median = 0.0, step_us_max = 0.0;
+  /// Wall-clock control-cycle work of the arms the scenario runs as CFIK arms (in the CFIK-off run
+  /// the same arms, with avoidance off); NaN when the scenario has none.
+  double step_us_median = std::numeric_limits<double>::quiet_NaN(), step_us_max = std::numeric_limits<double>::quiet_NaN();
   std::vector<std::string> notes;  ///< scene capacity overflows and the like
 };
 

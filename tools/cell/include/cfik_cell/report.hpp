@@ -22,4 +22,11 @@ std::string summary_markdown(const RunResult& run, const RunResult* off);
 /// Writes summary.json and summary.md into dir.
 bool write_summary(const RunResult& run, const RunResult* off, const std::string& dir, std::string& error);
 
+/// v as a JSON number with `precision` significant digits; `null` when it is not finite (no
+/// sample, such as the clearance of a scenario without pairs).
+std::string json_number(double v, int precision = 6);
+
+/// s as a JSON string literal, quotes and control characters escaped.
+std::string json_string(const std::string& s);
+
 }  // namespace cfik::cell

@@ -1,0 +1,108 @@
+"""cfik_run and cfik_sweep as a user calls them: output files, exit codes, refused folders.
+
+Needs the paths of the two programs in CFIK_RUN and CFIK_SWEEP (ctest sets them). Standard
+library only; plots are off (tests/tools/plot covers plot_run.py).
+"""
+
+import json
+import os
+import subprocess
+import tempfile
+import unittest
+
+SCENARIO = """name: cli_test
+rate_hz: 50
+duration_s: 0.2
+arms:
+  - name: a
+    model: iiwa7
+    mode: cfik
+    avoidance_set: compact
+    clearance_set: dense
+    start_q: [0, 0.3, 0, -1.2, 0, 0.9, 0]
+    path:
+      - {t: 0, q: [0, 0.3, 0, -1.2, 0, 0.9, 0]}
+static:
+  boxes:
+    - {name: table, pose: {xyz: [0.8, 0, -0.3]}, half_extents: [0.2, 0.2, 0.1]}
+"""
+
+
+def run(*args):
+    return subprocess.run(list(args), capture_output=True, text=True, timeout=120)
+
+
+class CliTest(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.dir = self.tmp.name
+        self.scenario = os.path.join(self.dir, "s.yaml")
+        with open(self.scenario, "w") as f:
+            f.write(SCENARIO)
+        self.cfik_run = os.environ["CFIK_RUN"]
+        self.cfik_sweep = os.environ["CFIK_SWEEP"]
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def test_run_writes_the_report_and_drops_a_stale_comparison(self):
+        out = os.path.join(self.dir, "report")
+        p = run(self.cfik_run, self.scenario, "--out", out, "--no-plots")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        for name in ("a.csv", "clearance.csv", "static.csv", "humans.csv", "summary.json", "summary.md"):
+            self.assertTrue(os.path.isfile(os.path.join(out, name)), name)
+        with open(os.path.join(out, "summary.json")) as f:
+            summary = json.load(f)
+        self.assertTrue(summary["avoidance"])
+        self.assertIn("no_avoidance", summary)
+        self.assertEqual([p["pair"] for p in summary["pairs"]], ["a-table"])
+        self.assertTrue(os.path.isfile(os.path.join(out, "no_avoidance", "a.csv")))
+        # The same folder again with CFIK off: the earlier CFIK-off comparison must go.
+        p = run(self.cfik_run, self.scenario, "--out", out, "--no-plots", "--no-avoidance")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertFalse(os.path.exists(os.path.join(out, "no_avoidance")))
+        with open(os.path.join(out, "summary.json")) as f:
+            summary = json.load(f)
+        self.assertFalse(summary["avoidance"])
+        self.assertNotIn("no_avoidance", summary)
+
+    def test_sweep_writes_valid_results(self):
+        out = os.path.join(self.dir, "sweep")
+        p = run(self.cfik_sweep, self.scenario, "--runs", "3", "--seed", "1", "--out", out, "--threads", "1")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        with open(os.path.join(out, "summary.json")) as f:
+            summary = json.load(f)
+        self.assertEqual(summary["runs"], 3)
+        self.assertEqual(summary["collisions"], 0)
+        with open(os.path.join(out, "runs.csv")) as f:
+            rows = f.read().splitlines()
+        self.assertEqual(len(rows), 4)
+        self.assertTrue(rows[0].startswith("run,redraws,dx_m,"))
+
+    def test_sweep_refuses_a_folder_it_cannot_write(self):
+        blocker = os.path.join(self.dir, "afile")
+        with open(blocker, "w") as f:
+            f.write("x")
+        p = run(self.cfik_sweep, self.scenario, "--runs", "1", "--out", os.path.join(blocker, "x"), "--threads", "1")
+        self.assertEqual(p.returncode, 2, p.stderr)
+        self.assertIn("cannot create", p.stderr)
+
+    def test_report_run_keeps_a_sweeps_results(self):
+        out = os.path.join(self.dir, "sweep")
+        p = run(self.cfik_sweep, self.scenario, "--runs", "2", "--out", out, "--threads", "1")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        with open(os.path.join(out, "summary.json")) as f:
+            before = f.read()
+        p = run(self.cfik_sweep, self.scenario, "--runs", "2", "--out", out, "--report-run", "1")
+        self.assertEqual(p.returncode, 2, p.stderr)
+        self.assertIn("holds a sweep's results", p.stderr)
+        with open(os.path.join(out, "summary.json")) as f:
+            self.assertEqual(f.read(), before)
+        p = run(self.cfik_sweep, self.scenario, "--runs", "2", "--out", os.path.join(self.dir, "one"), "--report-run", "1")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        with open(os.path.join(self.dir, "one", "summary.json")) as f:
+            self.assertEqual(json.load(f)["arms"], ["a"])
+
+
+if __name__ == "__main__":
+    unittest.main()
