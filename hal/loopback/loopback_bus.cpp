@@ -12,7 +12,7 @@ Result LoopbackBus::set_lag_time_constant(double tau_s) noexcept {
 }
 
 Result LoopbackBus::set_position_offset(std::size_t joint, double offset_rad) noexcept {
-  if (joint >= n_ || !std::isfinite(offset_rad)) return Result::error;
+  if (joint >= n_ || !(std::abs(offset_rad) <= kMaxPositionRad)) return Result::error;  // NaN too
   offset_[joint] = offset_rad;
   return Result::ok;
 }
@@ -41,6 +41,9 @@ void LoopbackBus::hold_all() noexcept {
 }
 
 Result LoopbackBus::on_configure(const BusConfig& config) {
+  for (std::size_t i = 0; i < config.joint_count; ++i) {
+    if (!(std::abs(config.initial_position_rad[i]) <= kMaxPositionRad)) return Result::error;
+  }
   n_ = config.joint_count;
   dt_s_ = static_cast<double>(config.cycle_period_us) * 1e-6;
   update_gain();
@@ -77,6 +80,10 @@ Result LoopbackBus::on_read(std::uint64_t /*now_us*/, JointState* states) {
 }
 
 Result LoopbackBus::on_write(std::uint64_t /*now_us*/, const JointCommand* commands) {
+  // All or nothing: a refused command moves no joint.
+  for (std::size_t i = 0; i < n_; ++i) {
+    if (!(std::abs(commands[i].position_rad) <= kMaxPositionRad)) return Result::error;
+  }
   for (std::size_t i = 0; i < n_; ++i) {
     if (health_[i] == JointHealth::ok) target_[i] = commands[i].position_rad;
   }

@@ -1,5 +1,8 @@
 #include "cfik_hal/memory_bus/memory_bus.hpp"
 
+#include <limits>
+#include <stdexcept>
+
 namespace cfik::hal {
 
 void MemoryEndpoint::attach(MemoryBus* bus, std::size_t index, FrameRing ring) noexcept {
@@ -25,9 +28,22 @@ void MemoryEndpoint::deliver(const CanFrame& frame) noexcept {
   if (!rx_.push(frame)) count_dropped();
 }
 
+namespace {
+
+// Checked before anything is allocated: a wrapped product allocated too few frames, and the
+// first send wrote past them.
+std::size_t frame_count(std::size_t endpoints, std::size_t queue_depth) {
+  if (queue_depth != 0 && endpoints > std::numeric_limits<std::size_t>::max() / queue_depth) {
+    throw std::length_error("MemoryBus: endpoints * queue_depth does not fit size_t");
+  }
+  return endpoints * queue_depth;
+}
+
+}  // namespace
+
 MemoryBus::MemoryBus(std::size_t endpoints, std::size_t queue_depth)
     : count_(endpoints),
-      storage_(std::make_unique<CanFrame[]>(endpoints * queue_depth)),
+      storage_(std::make_unique<CanFrame[]>(frame_count(endpoints, queue_depth))),
       endpoints_(std::make_unique<MemoryEndpoint[]>(endpoints)) {
   for (std::size_t i = 0; i < count_; ++i) {
     endpoints_[i].attach(this, i, FrameRing(storage_.get() + i * queue_depth, queue_depth));

@@ -92,6 +92,33 @@ TEST_F(LoopbackTest, NonFiniteCommandIsRejectedAndNothingMoves) {
   EXPECT_EQ(states[0].position_rad, 0.0);
 }
 
+// Finite but huge: +1.7e308 then -1.7e308 made the position -1.7e308 and the velocity -inf,
+// reported with health ok. Beyond kMaxPositionRad a command is refused and nothing moves.
+TEST_F(LoopbackTest, HugeCommandIsRejectedAndEveryStateStaysFinite) {
+  ASSERT_EQ(read(), Result::ok);
+  commands[0].position_rad = 0.5;
+  commands[2].position_rad = LoopbackBus::kMaxPositionRad * 1.0000001;
+  EXPECT_EQ(write(), Result::error);
+  commands[2].position_rad = -1.7e308;
+  EXPECT_EQ(write(), Result::error);
+  ASSERT_EQ(read(), Result::ok);
+  EXPECT_EQ(states[0].position_rad, 0.0) << "a refused write moved another joint";
+  commands[2].position_rad = -LoopbackBus::kMaxPositionRad;
+  ASSERT_EQ(write(), Result::ok);
+  ASSERT_EQ(read(), Result::ok);
+  for (std::size_t i = 0; i < kN; ++i) {
+    EXPECT_TRUE(std::isfinite(states[i].position_rad)) << i;
+    EXPECT_TRUE(std::isfinite(states[i].velocity_rad_s)) << i;
+  }
+  EXPECT_EQ(bus.set_position_offset(1, 2e6), Result::error);
+  EXPECT_EQ(bus.set_position_offset(1, std::nan("")), Result::error);
+  EXPECT_EQ(bus.set_position_offset(1, -1e6), Result::ok);
+  BusConfig far = config();
+  far.initial_position_rad[1] = 1e300;
+  LoopbackBus other;
+  EXPECT_EQ(other.configure(far), Result::error);
+}
+
 TEST(LoopbackLag, FirstOrderStepResponse) {
   LoopbackBus bus;
   constexpr double kTau = 0.05;

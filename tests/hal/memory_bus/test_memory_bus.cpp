@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <limits>
+#include <stdexcept>
 
 #include "alloc_counter.hpp"
 #include "cfik_hal/memory_bus/frame_ring.hpp"
@@ -37,6 +39,14 @@ TEST(FrameRing, FifoWrapFullEmpty) {
   FrameRing none(nullptr, 0);
   EXPECT_FALSE(none.push(data_frame(1, 1)));
   EXPECT_FALSE(none.pop(&out));
+}
+
+// 2 x (SIZE_MAX / 2 + 1) wrapped to 0 frames, and the first send overflowed the heap buffer.
+TEST(MemoryBus, QueueSizeThatDoesNotFitIsRefused) {
+  const std::size_t half = std::numeric_limits<std::size_t>::max() / 2 + 1;
+  EXPECT_THROW(MemoryBus(2, half), std::length_error);
+  MemoryBus empty(3, 0);  // no queue at all is a valid (always dropping) bus
+  EXPECT_EQ(empty.endpoint_count(), 3u);
 }
 
 TEST(MemoryBus, EveryOtherEndpointSeesTheFrameWithTheBusTime) {

@@ -38,10 +38,14 @@ T get(const std::string& path, const YAML::Node& map, const char* key, const T& 
   }
 }
 
+// yaml-cpp keeps the first of two equal keys and drops the second without a word: a repeated key
+// is an error here, like an unknown one.
 void check_keys(const std::string& path, const YAML::Node& map, const std::set<std::string>& allowed) {
+  std::set<std::string> seen;
   for (const auto& kv : map) {
     const std::string k = kv.first.as<std::string>();
     if (!allowed.count(k)) fail(path, kv.first, "unknown key '" + k + "'");
+    if (!seen.insert(k).second) fail(path, kv.first, "key '" + k + "' given twice");
   }
 }
 
@@ -107,12 +111,23 @@ std::optional<BusFile> parse_bus_config(const std::string& text, const std::stri
     if (b.cycle_period_us < 500 || b.cycle_period_us > 1000000) fail(path, root, "cycle_period_us must be 500..1000000");
     b.sync_counter = get<bool>(path, root, "sync_counter", false);
     b.tpdo_timeout_cycles = get<std::uint32_t>(path, root, "tpdo_timeout_cycles", 3);
-    if (b.tpdo_timeout_cycles < 1) fail(path, root["tpdo_timeout_cycles"], "tpdo_timeout_cycles must be >= 1");
+    if (b.tpdo_timeout_cycles < 1 || b.tpdo_timeout_cycles > kMaxTpdoTimeoutCycles) {
+      fail(path, root["tpdo_timeout_cycles"], "tpdo_timeout_cycles must be 1.." + std::to_string(kMaxTpdoTimeoutCycles));
+    }
     if (const YAML::Node hb = root["heartbeat"]) {
       if (!hb.IsMap()) fail(path, hb, "heartbeat must be a map");
       check_keys(path, hb, {"producer_ms", "consumer_timeout_ms"});
       b.heartbeat_producer_ms = get<std::uint32_t>(path, hb, "producer_ms", 100);
       b.heartbeat_consumer_ms = get<std::uint32_t>(path, hb, "consumer_timeout_ms", 500);
+      // The master counts microseconds in 32 bits: beyond 4,294,967 ms the timeout would wrap
+      // (536,870,912 ms became 0, supervision off). A minute is far beyond any real drive's.
+      if (b.heartbeat_producer_ms > kMaxHeartbeatMs) fail(path, hb["producer_ms"], "producer_ms must be 0.." + std::to_string(kMaxHeartbeatMs));
+      if (b.heartbeat_consumer_ms > kMaxHeartbeatMs) {
+        fail(path, hb["consumer_timeout_ms"], "consumer_timeout_ms must be 0.." + std::to_string(kMaxHeartbeatMs));
+      }
+      if (b.heartbeat_consumer_ms != 0 && b.heartbeat_producer_ms == 0) {
+        fail(path, hb, "producer_ms 0 (the drives send no heartbeat) needs consumer_timeout_ms 0 (supervision off)");
+      }
       if (b.heartbeat_consumer_ms != 0 && b.heartbeat_consumer_ms <= b.heartbeat_producer_ms) {
         fail(path, hb, "consumer_timeout_ms must exceed producer_ms (or be 0 = off)");
       }

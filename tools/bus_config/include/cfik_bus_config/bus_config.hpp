@@ -12,6 +12,12 @@
 
 namespace cfik::bus_config {
 
+/// Upper bounds the loader enforces: heartbeat times (ms) and the TPDO timeout (cycles). A lost
+/// drive must reach `timeout` within a bounded time, and the master's microsecond counters must
+/// not wrap.
+inline constexpr std::uint32_t kMaxHeartbeatMs = 60000;
+inline constexpr std::uint32_t kMaxTpdoTimeoutCycles = 1000;
+
 struct JointEntry {
   std::string name;
   hal::canopen::CspJointConfig config;

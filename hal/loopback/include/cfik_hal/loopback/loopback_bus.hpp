@@ -6,7 +6,9 @@
 // configured period: x += (1 - exp(-dt / tau)) * (target - x); tau = 0 is the exact one-cycle
 // delay). Fault injection: a per-joint position offset (the reported position is the actual
 // one plus the offset) and a per-joint injected health code (the joint reports it and stops
-// following commands until cleared). No OS calls, no heap.
+// following commands until cleared). Positions, commands and offsets are bounded by
+// kMaxPositionRad, so every reported state is finite: a command or offset beyond it is refused
+// (error, nothing changes), as a drive refuses a target outside its range. No OS calls, no heap.
 #pragma once
 
 #include <cstddef>
@@ -18,6 +20,10 @@ namespace cfik::hal {
 
 class LoopbackBus final : public JointBus {
  public:
+  /// The largest |position|, |command| or |offset| the simulated joints take (rad): far beyond
+  /// any joint's range, small enough that position + offset and the velocity stay finite.
+  static constexpr double kMaxPositionRad = 1e6;
+
   LoopbackBus() = default;
 
   /// Sets the first-order lag time constant in seconds (0 = none, the default); finite and
@@ -25,7 +31,8 @@ class LoopbackBus final : public JointBus {
   Result set_lag_time_constant(double tau_s) noexcept;
 
   /// Sets joint's reported-position offset in rad (fault injection; 0 = none). Needs a
-  /// configured bus and a valid joint, otherwise error. Real-time safe: yes.
+  /// configured bus, a valid joint and |offset_rad| <= kMaxPositionRad, otherwise error.
+  /// Real-time safe: yes.
   Result set_position_offset(std::size_t joint, double offset_rad) noexcept;
 
   /// Makes joint report `health` (and fault_code) from the next read() on; while its health

@@ -1,0 +1,5 @@
+if(NOT TARGET cfik_bus_config)
+  return()
+endif()
+cfik_add_gtest(bus_config_test_loader SOURCES bus_config_test.cpp LIBS cfik_bus_config LABELS unit)
+target_compile_definitions(bus_config_test_loader PRIVATE CFIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
