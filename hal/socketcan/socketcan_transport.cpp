@@ -13,6 +13,8 @@
 #include <cerrno>
 #include <cstring>
 
+#include "frame_conversion.hpp"
+
 namespace cfik::hal {
 
 // The OS-free error classes in can_frame.hpp are Linux's values, so error frames pass through.
@@ -109,6 +111,12 @@ OpenStatus SocketCanTransport::open(const SocketCanConfig& config) {
   if (::setsockopt(fd_, SOL_SOCKET, SO_TIMESTAMP, &on, sizeof on) != 0) {
     return fail(OpenStatus::os_error, errno);
   }
+  // Each received frame then carries the socket's count of frames dropped because its receive
+  // queue was full: the transport's rx_dropped.
+  if (::setsockopt(fd_, SOL_SOCKET, SO_RXQ_OVFL, &on, sizeof on) != 0) {
+    return fail(OpenStatus::os_error, errno);
+  }
+  kernel_drops_ = 0;
 
   ifreq ifr{};
   std::memcpy(ifr.ifr_name, config.interface, name_len);
@@ -135,10 +143,7 @@ void SocketCanTransport::close() noexcept {
 
 SendStatus SocketCanTransport::send(const CanFrame& frame) {
   if (!is_open() || !valid_for_send(frame)) return count(SendStatus::error);
-  can_frame cf{};
-  cf.can_id = frame.id | (frame.extended ? CAN_EFF_FLAG : 0u) | (frame.rtr ? CAN_RTR_FLAG : 0u);
-  cf.len = frame.len;
-  std::memcpy(cf.data, frame.data, frame.len);
+  const can_frame cf = socketcan_detail::to_linux(frame);
   const ssize_t n = ::write(fd_, &cf, sizeof cf);
   if (n == static_cast<ssize_t>(sizeof cf)) return count(SendStatus::ok);
   if (n < 0) {
@@ -156,7 +161,7 @@ ReceiveStatus SocketCanTransport::receive(CanFrame* out) {
   iovec iov{};
   iov.iov_base = &cf;
   iov.iov_len = sizeof cf;
-  alignas(cmsghdr) unsigned char control[CMSG_SPACE(sizeof(timeval))] = {};
+  alignas(cmsghdr) unsigned char control[CMSG_SPACE(sizeof(timeval)) + CMSG_SPACE(sizeof(std::uint32_t))] = {};
   msghdr msg{};
   msg.msg_iov = &iov;
   msg.msg_iovlen = 1;
@@ -172,24 +177,20 @@ ReceiveStatus SocketCanTransport::receive(CanFrame* out) {
   }
   if (n != static_cast<ssize_t>(sizeof cf)) return count(ReceiveStatus::error, nullptr);
 
-  CanFrame f;
-  if ((cf.can_id & CAN_ERR_FLAG) != 0u) {
-    f.err = true;
-    f.id = cf.can_id & CAN_ERR_MASK;
-  } else {
-    f.extended = (cf.can_id & CAN_EFF_FLAG) != 0u;
-    f.rtr = (cf.can_id & CAN_RTR_FLAG) != 0u;
-    f.id = cf.can_id & (f.extended ? CAN_EFF_MASK : CAN_SFF_MASK);
-  }
-  f.len = cf.len > kCanMaxDataLength ? kCanMaxDataLength : cf.len;
-  std::memcpy(f.data, cf.data, f.len);
+  CanFrame f = socketcan_detail::from_linux(cf);
   for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c)) {
-    if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SCM_TIMESTAMP &&
-        c->cmsg_len >= CMSG_LEN(sizeof(timeval))) {
+    if (c->cmsg_level != SOL_SOCKET) continue;
+    if (c->cmsg_type == SCM_TIMESTAMP && c->cmsg_len >= CMSG_LEN(sizeof(timeval))) {
       timeval tv{};
       std::memcpy(&tv, CMSG_DATA(c), sizeof tv);
-      f.timestamp_us = static_cast<std::uint64_t>(tv.tv_sec) * 1000000u +
-                       static_cast<std::uint64_t>(tv.tv_usec);
+      f.timestamp_us = socketcan_detail::timestamp_us(tv);
+    } else if (c->cmsg_type == SO_RXQ_OVFL && c->cmsg_len >= CMSG_LEN(sizeof(std::uint32_t))) {
+      // The count when this frame was queued: drops after the last queued frame show up with
+      // the next frame that gets through.
+      std::uint32_t drops = 0;
+      std::memcpy(&drops, CMSG_DATA(c), sizeof drops);
+      count_dropped(socketcan_detail::drops_since(kernel_drops_, drops));
+      kernel_drops_ = drops;
     }
   }
   *out = f;

@@ -1,7 +1,7 @@
 // candump -L logging and cfik_can_replay's decoder and check, on logs built here (label unit):
 // the writer against candump's own format, the parser on candump lines (FD flags masked, error
-// frames, remote frames), malformed lines and garbage frames, the check passing on a good CSP
-// bring-up and failing on each broken rule.
+// frames, remote frames, len8 DLCs), malformed lines (also those candump never writes) and
+// garbage frames, the check passing on a good CSP bring-up and failing on each broken rule.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -62,6 +62,18 @@ TEST(CandumpFormat, RoundTripsEveryKindOfFrame) {
   err.len = 8;
   err.data[1] = hal::can_error::kCtrlRxPassive;
   frames.push_back(err);
+  hal::CanFrame rtr = frame(0x703, {});
+  rtr.rtr = true;
+  rtr.len = 3;  // a remote frame's requested length: no data
+  frames.push_back(rtr);
+  hal::CanFrame rtr0 = frame(0x181, {});
+  rtr0.rtr = true;
+  frames.push_back(rtr0);
+  hal::CanFrame ext_rtr = frame(0x12345, {});
+  ext_rtr.extended = true;
+  ext_rtr.rtr = true;
+  ext_rtr.len = 8;
+  frames.push_back(ext_rtr);
   for (const auto& f : frames) {
     cl::LogRecord r;
     ASSERT_EQ(cl::parse_candump_line(line_of(f, 42), &r), cl::ParseResult::frame) << line_of(f);
@@ -70,8 +82,11 @@ TEST(CandumpFormat, RoundTripsEveryKindOfFrame) {
     EXPECT_EQ(g.id, f.id);
     EXPECT_EQ(g.err, f.err);
     EXPECT_EQ(g.extended, f.extended);
+    EXPECT_EQ(g.rtr, f.rtr) << line_of(f);
     EXPECT_EQ(g.len, f.len);
-    for (int i = 0; i < f.len; ++i) EXPECT_EQ(g.data[i], f.data[i]);
+    if (!f.rtr) {
+      for (int i = 0; i < f.len; ++i) EXPECT_EQ(g.data[i], f.data[i]);
+    }
     EXPECT_EQ(r.timestamp_us, 42u);
     EXPECT_EQ(r.iface, "vcan0");
   }
@@ -99,6 +114,33 @@ TEST(CandumpParse, ReadsWhatCandumpWrites) {
   EXPECT_EQ(r.len, 3);
   ASSERT_EQ(cl::parse_candump_line("(0.000001) vcan0 123#R", &r), cl::ParseResult::frame);
   EXPECT_TRUE(r.rtr);
+  // Remote frames with a length, and an 8-byte remote frame's len8 DLC (lib.c prints "R8_D").
+  ASSERT_EQ(cl::parse_candump_line("(0.000001) vcan0 12345678#R5", &r), cl::ParseResult::frame);
+  EXPECT_TRUE(r.rtr);
+  EXPECT_TRUE(r.extended);
+  EXPECT_EQ(r.id, 0x12345678u);
+  EXPECT_EQ(r.len, 5);
+  ASSERT_EQ(cl::parse_candump_line("(0.000001) vcan0 123#R8_9", &r), cl::ParseResult::frame);
+  EXPECT_TRUE(r.rtr);
+  EXPECT_EQ(r.len, 8);
+  // The largest extended id, and error frames up to every class bit (CAN_ERR_FLAG | CAN_ERR_MASK).
+  ASSERT_EQ(cl::parse_candump_line("(0.000001) vcan0 1FFFFFFF#00", &r), cl::ParseResult::frame);
+  EXPECT_TRUE(r.extended);
+  EXPECT_EQ(r.id, 0x1FFFFFFFu);
+  ASSERT_EQ(cl::parse_candump_line("(0.000001) vcan0 3FFFFFFF#0000000000000000", &r), cl::ParseResult::frame);
+  EXPECT_TRUE(r.err);
+  EXPECT_FALSE(r.extended);
+  EXPECT_EQ(r.id, 0x1FFFFFFFu);
+  EXPECT_EQ(r.len, 8);
+  // FD frames of the longer FD lengths, and with an extended id.
+  ASSERT_EQ(cl::parse_candump_line("(0.000001) vcan0 456##4" + std::string(24, 'A'), &r), cl::ParseResult::frame);
+  EXPECT_EQ(r.len, 12);
+  ASSERT_EQ(cl::parse_candump_line("(0.000001) vcan0 00000456##5" + std::string(128, '0'), &r), cl::ParseResult::frame);
+  EXPECT_EQ(r.len, 64);
+  EXPECT_TRUE(r.extended);
+  // A timestamp of 9 fractional digits (the most accepted): the microseconds kept.
+  ASSERT_EQ(cl::parse_candump_line("(1.123456789) vcan0 080#", &r), cl::ParseResult::frame);
+  EXPECT_EQ(r.timestamp_us, 1123456u);
   EXPECT_EQ(cl::parse_candump_line("", &r), cl::ParseResult::blank);
   EXPECT_EQ(cl::parse_candump_line("   # comment", &r), cl::ParseResult::blank);
 }
@@ -120,6 +162,27 @@ TEST(CandumpParse, RejectsMalformedLines) {
       "(1700000000.123456) vcan0 123#00 X",
       "(1700000000.123456) vcan0 123#00 R extra",
       "(1700000000.123456) averyveryverylongname0 123#00",
+      // Lines candump never writes: the RTR (bit 30) or EFF (bit 31) flag in an 8-digit id...
+      "(1700000000.123456) vcan0 40000123#11",
+      "(1700000000.123456) vcan0 80000123#11",
+      "(1700000000.123456) vcan0 E0000040#0000000000000000",
+      // ...error frames that are remote, FD, or not 8 data bytes...
+      "(1700000000.123456) vcan0 20000040#R",
+      "(1700000000.123456) vcan0 20000040##10000000000000000",
+      "(1700000000.123456) vcan0 20000040#00",
+      "(1700000000.123456) vcan0 20000040#",
+      // ...a len8 DLC on a frame that does not have 8 bytes, or a bad DLC digit...
+      "(1700000000.123456) vcan0 123#11_9",
+      "(1700000000.123456) vcan0 123#_9",
+      "(1700000000.123456) vcan0 123#R_9",
+      "(1700000000.123456) vcan0 123#R5_9",
+      "(1700000000.123456) vcan0 123#1122334455667788_8",
+      "(1700000000.123456) vcan0 123#1122334455667788_G",
+      "(1700000000.123456) vcan0 123#1122334455667788_",
+      "(1700000000.123456) vcan0 123#1122334455667788_9A",
+      // ...an FD frame of no FD length, a timestamp fraction of more than 9 digits.
+      "(1700000000.123456) vcan0 123##1112233445566778899",
+      "(1700000000.1234567890) vcan0 123#00",
   };
   for (const char* l : bad) {
     cl::LogRecord r;

@@ -20,4 +20,6 @@ cfik_add_gtest(hal_test_memory_bus SOURCES memory_bus/test_memory_bus.cpp
 if(TARGET cfik_hal_socketcan)
   cfik_add_gtest(hal_test_socketcan_unavailable SOURCES socketcan/test_socketcan_unavailable.cpp
                  LIBS cfik::hal_socketcan)
+  cfik_add_gtest(hal_test_socketcan_frames SOURCES socketcan/test_frame_conversion.cpp LIBS cfik::hal_socketcan)
+  target_include_directories(hal_test_socketcan_frames PRIVATE ${PROJECT_SOURCE_DIR}/hal/socketcan)
 endif()

@@ -37,7 +37,7 @@ enum class JointHealth : std::uint8_t {
   bus_error,       ///< The bus itself failed (bus-off, error passive, tx failure).  -> error
 };
 
-/// The fixed severity of a health code.
+/// The fixed severity of a health code. Real-time safe: yes.
 constexpr Result result_for(JointHealth health) noexcept {
   switch (health) {
     case JointHealth::ok:
@@ -54,7 +54,7 @@ constexpr Result result_for(JointHealth health) noexcept {
   return Result::error;
 }
 
-/// The more severe of two results (error > retry > ok).
+/// The more severe of two results (error > retry > ok). Real-time safe: yes.
 constexpr Result worst(Result a, Result b) noexcept {
   return static_cast<std::uint8_t>(a) >= static_cast<std::uint8_t>(b) ? a : b;
 }
@@ -89,6 +89,7 @@ struct BusConfig {
   double initial_position_rad[kMaxJoints] = {};
 };
 
+/// Names for logs and reports (static strings). Real-time safe: yes (all three).
 constexpr const char* to_string(Result r) noexcept {
   switch (r) {
     case Result::ok:

@@ -69,6 +69,28 @@ bool parse_bytes(const std::string& s, std::size_t max, std::uint8_t* data, std:
   return true;
 }
 
+// The CAN FD data lengths (DLC 0..15).
+bool valid_fd_length(std::uint8_t len) {
+  return len <= 8 || len == 12 || len == 16 || len == 20 || len == 24 || len == 32 || len == 48 || len == 64;
+}
+
+// "_D" at the end of a classic frame: its len8 DLC (9..F), printed by candump only when the
+// frame has 8 data bytes. Strips it from *rest.
+bool strip_len8_dlc(std::string* rest, std::string* why) {
+  const auto underscore = rest->find('_');
+  if (underscore == std::string::npos) return true;
+  if (underscore + 2 != rest->size() || hex_value((*rest)[underscore + 1]) < 9) {
+    return fail(why, "bad len8 dlc suffix '" + rest->substr(underscore) + "' (candump writes _9.._F)");
+  }
+  rest->erase(underscore);
+  return true;
+}
+
+// What candump (can-utils lib.c, snprintf_canframe) writes: a 3-digit standard id, or 8 digits
+// that are an extended id (CAN_EFF_MASK) or an error frame's class with CAN_ERR_FLAG, never the
+// RTR or EFF flag bits; `R[len[_D]]` for remote frames (never error frames); `#F` + data for FD
+// (never error frames; the FD lengths only); `_D` only after 8 data bytes; error frames with
+// their 8 data bytes.
 bool parse_frame(const std::string& s, LogRecord* r, std::string* why) {
   const auto hash = s.find('#');
   if (hash == std::string::npos) return fail(why, "no '#' in frame '" + s + "'");
@@ -83,6 +105,8 @@ bool parse_frame(const std::string& s, LogRecord* r, std::string* why) {
   if (id.size() == 3) {
     if (v > 0x7FF) return fail(why, "standard id above 0x7FF: '" + id + "'");
     r->id = v;
+  } else if (v > (kCanErrMask | kCanErrFlag)) {
+    return fail(why, "8-digit id with bit 30 or 31 set: '" + id + "' (candump writes at most 3FFFFFFF)");
   } else if ((v & kCanErrFlag) != 0u) {
     r->err = true;
     r->id = v & kCanErrMask;
@@ -95,24 +119,33 @@ bool parse_frame(const std::string& s, LogRecord* r, std::string* why) {
     if (r->err) return fail(why, "error frame marked CAN FD");
     if (rest.size() < 2 || hex_value(rest[1]) < 0) return fail(why, "CAN FD frame without a flags nibble");
     r->fd = true;
-    return parse_bytes(rest.substr(2), 64, r->data, &r->len, why);
-  }
-  if (!rest.empty() && (rest[0] == 'R' || rest[0] == 'r')) {
-    r->rtr = true;
-    r->len = 0;
-    if (rest.size() >= 2) {
-      const int l = hex_value(rest[1]);
-      if (l < 0 || l > 8 || rest.size() > 2) return fail(why, "bad remote frame length '" + rest + "'");
-      r->len = static_cast<std::uint8_t>(l);
-    }
+    if (!parse_bytes(rest.substr(2), 64, r->data, &r->len, why)) return false;
+    if (!valid_fd_length(r->len)) return fail(why, "CAN FD frame of " + std::to_string(r->len) + " bytes (not an FD length)");
     return true;
   }
-  const auto underscore = rest.find('_');  // "_D": a len8 DLC (9..F) of an 8-byte frame
-  if (underscore != std::string::npos) {
-    if (underscore + 2 != rest.size() || hex_value(rest[underscore + 1]) < 9) return fail(why, "bad len8 dlc suffix");
-    rest = rest.substr(0, underscore);
+  if (!rest.empty() && (rest[0] == 'R' || rest[0] == 'r')) {
+    if (r->err) return fail(why, "error frame marked remote ('R')");
+    r->rtr = true;
+    r->len = 0;
+    std::string len = rest.substr(1);
+    if (!strip_len8_dlc(&len, why)) return false;
+    if (!len.empty()) {
+      const int l = hex_value(len[0]);
+      if (l < 0 || l > 8 || len.size() > 1) return fail(why, "bad remote frame length '" + rest + "'");
+      r->len = static_cast<std::uint8_t>(l);
+    }
+    if (len.size() != rest.size() - 1 && r->len != 8) return fail(why, "len8 dlc suffix on a remote frame of length " +
+                                                                          std::to_string(r->len) + " (only 8 has one)");
+    return true;
   }
-  return parse_bytes(rest, 8, r->data, &r->len, why);
+  const std::string::size_type before = rest.size();
+  if (!strip_len8_dlc(&rest, why)) return false;
+  if (!parse_bytes(rest, 8, r->data, &r->len, why)) return false;
+  if (rest.size() != before && r->len != 8) {
+    return fail(why, "len8 dlc suffix on a frame of " + std::to_string(r->len) + " data bytes (only 8 have one)");
+  }
+  if (r->err && r->len != 8) return fail(why, "error frame with " + std::to_string(r->len) + " data bytes (candump writes 8)");
+  return true;
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -30,19 +31,6 @@ bool parse_kind(const std::string& s, FaultKind* k) {
   return false;
 }
 
-bool parse_uint(const std::string& s, std::uint64_t* v) {
-  if (s.empty()) return false;
-  try {
-    std::size_t pos = 0;
-    const unsigned long long x = std::stoull(s, &pos, 0);
-    if (pos != s.size()) return false;
-    *v = x;
-    return true;
-  } catch (...) {
-    return false;
-  }
-}
-
 std::int32_t saturate(double x) {
   if (!(x == x)) return 0;
   if (x >= 2147483647.0) return INT32_MAX;
@@ -63,51 +51,167 @@ const char* to_string(FaultKind k) {
   return "?";
 }
 
-bool parse_fault_line(const std::string& line, FaultEvent* out, std::string* error) {
-  std::istringstream in(line);
-  std::string sync, node, kind, onoff, arg, extra;
-  in >> sync >> node >> kind >> onoff >> arg >> extra;
+bool parse_decimal(const std::string& s, std::uint64_t* v) {
+  if (s.empty() || s.size() > 20 || (s.size() > 1 && s[0] == '0')) return false;
+  std::uint64_t x = 0;
+  for (char c : s) {
+    if (c < '0' || c > '9') return false;
+    const std::uint64_t d = static_cast<std::uint64_t>(c - '0');
+    if (x > (UINT64_MAX - d) / 10u) return false;
+    x = x * 10u + d;
+  }
+  *v = x;
+  return true;
+}
+
+bool parse_number(const std::string& s, std::uint64_t* v) {
+  if (s.size() > 2 && s[0] == '0' && (s[1] == 'x' || s[1] == 'X')) {
+    if (s.size() > 18) return false;  // more than 16 hex digits
+    std::uint64_t x = 0;
+    for (std::size_t i = 2; i < s.size(); ++i) {
+      const char c = s[i];
+      int h = -1;
+      if (c >= '0' && c <= '9') h = c - '0';
+      else if (c >= 'a' && c <= 'f') h = c - 'a' + 10;
+      else if (c >= 'A' && c <= 'F') h = c - 'A' + 10;
+      if (h < 0) return false;
+      x = x * 16u + static_cast<std::uint64_t>(h);
+    }
+    *v = x;
+    return true;
+  }
+  return parse_decimal(s, v);
+}
+
+namespace {
+std::string hex(std::uint32_t v) {
+  char b[16];
+  std::snprintf(b, sizeof b, "0x%04X", static_cast<unsigned>(v));
+  return b;
+}
+}  // namespace
+
+bool validate_fault(const FaultEvent& e, std::string* error) {
+  auto fail = [&](const std::string& m) {
+    if (error) *error = m;
+    return false;
+  };
+  if (e.node > 127) return fail("bad node id " + std::to_string(e.node) + " (0 = all, 1..127)");
+  if (!e.on) return true;
+  switch (e.kind) {
+    case FaultKind::silent:
+      return true;
+    case FaultKind::drive_fault:
+      if (e.arg == 0 || e.arg > 0xFFFFu) {
+        return fail("drive_fault EMCY code " + hex(e.arg) + " out of range 0x0001..0xFFFF (0x0000 means error reset)");
+      }
+      return true;
+    case FaultKind::wrong_statusword:
+      if (e.arg > 0xFFFFu) return fail("wrong_statusword value " + hex(e.arg) + " out of range 0..0xFFFF");
+      return true;
+    case FaultKind::late_pdo:
+      if (e.arg < 1 || e.arg > kMaxLateSyncs) {
+        return fail("late_pdo delay " + std::to_string(e.arg) + " out of range 1.." + std::to_string(kMaxLateSyncs) + " SYNCs");
+      }
+      return true;
+    case FaultKind::garbage:
+      if (e.arg < 1 || e.arg > kMaxGarbagePerSync) {
+        return fail("garbage count " + std::to_string(e.arg) + " out of range 1.." + std::to_string(kMaxGarbagePerSync) +
+                    " frames per SYNC");
+      }
+      return true;
+  }
+  return fail("unknown fault kind");
+}
+
+namespace {
+
+std::string node_list(const std::vector<std::uint8_t>& nodes) {
+  std::string s;
+  for (std::uint8_t n : nodes) s += (s.empty() ? "" : ",") + std::to_string(n);
+  return s.empty() ? "none" : s;
+}
+
+// The fields of one fault, as text; arg empty = none given.
+bool make_fault(const std::string& sync, const std::string& node, const std::string& kind, bool on,
+                const std::string& arg, const std::vector<std::uint8_t>* bus_nodes, FaultEvent* out, std::string* error) {
   FaultEvent e;
   std::uint64_t v = 0;
-  if (!parse_uint(sync, &v)) return (*error = "bad SYNC number '" + sync + "'", false);
+  if (!parse_decimal(sync, &v)) return (*error = "bad SYNC number '" + sync + "' (decimal, 1 = the first SYNC)", false);
+  if (v == 0) return (*error = "SYNC number 0: SYNCs count from 1 (the first SYNC)", false);
   e.at_sync = v;
-  if (!parse_uint(node, &v) || v > 127) return (*error = "bad node id '" + node + "' (0 = all, 1..127)", false);
+  if (!parse_decimal(node, &v) || v > 127) return (*error = "bad node id '" + node + "' (decimal; 0 = all, 1..127)", false);
   e.node = static_cast<std::uint8_t>(v);
+  if (bus_nodes != nullptr && e.node != 0 &&
+      std::find(bus_nodes->begin(), bus_nodes->end(), e.node) == bus_nodes->end()) {
+    return (*error = "node " + node + " is not on the bus (nodes " + node_list(*bus_nodes) + "; 0 = all)", false);
+  }
   if (!parse_kind(kind, &e.kind)) {
     return (*error = "unknown fault '" + kind + "' (silent, drive_fault, wrong_statusword, late_pdo, garbage)", false);
   }
-  if (onoff == "on") e.on = true;
-  else if (onoff == "off") e.on = false;
-  else return (*error = "expected on|off, got '" + onoff + "'", false);
+  e.on = on;
   if (!arg.empty()) {
-    if (!parse_uint(arg, &v) || v > 0xFFFFFFFFu) return (*error = "bad argument '" + arg + "'", false);
+    if (!on) return (*error = "'off' takes no argument (got '" + arg + "')", false);
+    if (e.kind == FaultKind::silent) return (*error = "silent takes no argument (got '" + arg + "')", false);
+    if (!parse_number(arg, &v) || v > 0xFFFFFFFFu) {
+      return (*error = "bad argument '" + arg + "' (decimal, or hex as 0x..)", false);
+    }
     e.arg = static_cast<std::uint32_t>(v);
-  } else if (e.on && e.kind != FaultKind::silent) {
+  } else if (on && e.kind != FaultKind::silent) {
     e.arg = e.kind == FaultKind::drive_fault ? 0x2310u : (e.kind == FaultKind::wrong_statusword ? 0x0040u : 1u);
   }
-  if (!extra.empty()) return (*error = "trailing text '" + extra + "'", false);
+  if (!validate_fault(e, error)) return false;
   *out = e;
   return true;
 }
 
-bool parse_fault_spec(const std::string& spec, FaultEvent* out, std::string* error) {
+}  // namespace
+
+bool parse_fault_line(const std::string& line, FaultEvent* out, std::string* error,
+                      const std::vector<std::uint8_t>* bus_nodes) {
+  std::istringstream in(line);
+  std::string sync, node, kind, onoff, arg, extra;
+  in >> sync >> node >> kind >> onoff >> arg >> extra;
+  if (!extra.empty()) return (*error = "trailing text '" + extra + "'", false);
+  if (onoff != "on" && onoff != "off") {
+    FaultEvent scratch;  // a bad SYNC, node or kind is named first
+    if (!make_fault(sync, node, kind, true, "", bus_nodes, &scratch, error)) return false;
+    return (*error = "expected on|off, got '" + onoff + "'", false);
+  }
+  return make_fault(sync, node, kind, onoff == "on", arg, bus_nodes, out, error);
+}
+
+bool parse_fault_spec(const std::string& spec, FaultEvent* out, std::string* error,
+                      const std::vector<std::uint8_t>* bus_nodes) {
   // NODE:KIND[:ARG|:off]@SYNC
-  const auto at = spec.rfind('@');
-  if (at == std::string::npos) return (*error = "fault '" + spec + "': expected NODE:KIND[:ARG|:off]@SYNC", false);
-  std::string head = spec.substr(0, at);
+  const std::string form = "fault '" + spec + "': expected NODE:KIND[:ARG|:off]@SYNC";
+  const auto at = spec.find('@');
+  if (at == std::string::npos || spec.find('@', at + 1) != std::string::npos) return (*error = form, false);
+  if (spec.find_first_of(" \t\r\n") != std::string::npos) return (*error = form + " (no spaces)", false);
+  const std::string head = spec.substr(0, at);
   const std::string sync = spec.substr(at + 1);
   std::vector<std::string> parts;
-  std::stringstream ss(head);
-  for (std::string p; std::getline(ss, p, ':');) parts.push_back(p);
-  if (parts.size() < 2 || parts.size() > 3) return (*error = "fault '" + spec + "': expected NODE:KIND[:ARG|:off]@SYNC", false);
-  std::string line = sync + " " + parts[0] + " " + parts[1];
-  if (parts.size() == 3 && parts[2] == "off") line += " off";
-  else line += " on" + (parts.size() == 3 ? " " + parts[2] : std::string());
-  if (!parse_fault_line(line, out, error)) return (*error = "fault '" + spec + "': " + *error, false);
+  std::size_t start = 0;
+  for (;;) {
+    const auto colon = head.find(':', start);
+    parts.push_back(head.substr(start, colon == std::string::npos ? std::string::npos : colon - start));
+    if (colon == std::string::npos) break;
+    start = colon + 1;
+  }
+  if (parts.size() < 2 || parts.size() > 3) return (*error = form, false);
+  for (const auto& p : parts) {
+    if (p.empty()) return (*error = form + " (an empty field)", false);
+  }
+  const bool off = parts.size() == 3 && parts[2] == "off";
+  const std::string arg = parts.size() == 3 && !off ? parts[2] : std::string();
+  if (!make_fault(sync, parts[0], parts[1], !off, arg, bus_nodes, out, error)) {
+    return (*error = "fault '" + spec + "': " + *error, false);
+  }
   return true;
 }
 
-bool load_fault_schedule(const std::string& path, std::vector<FaultEvent>* out, std::string* error) {
+bool load_fault_schedule(const std::string& path, std::vector<FaultEvent>* out, std::string* error,
+                         const std::vector<std::uint8_t>* bus_nodes) {
   std::ifstream in(path);
   if (!in) return (*error = path + ": cannot open", false);
   int lineno = 0;
@@ -118,9 +222,10 @@ bool load_fault_schedule(const std::string& path, std::vector<FaultEvent>* out, 
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     FaultEvent e;
     std::string msg;
-    if (!parse_fault_line(line, &e, &msg)) return (*error = path + ":" + std::to_string(lineno) + ": " + msg, false);
+    if (!parse_fault_line(line, &e, &msg, bus_nodes)) return (*error = path + ":" + std::to_string(lineno) + ": " + msg, false);
     out->push_back(e);
   }
+  if (in.bad()) return (*error = path + ": read error", false);
   return true;
 }
 
@@ -146,6 +251,13 @@ void DriveSim::boot(NodeView& n) {
   n.rpdo_pending = false;
   if (!n.silent) send_heartbeat(n);  // the boot-up message
   n.nmt = co::NmtState::pre_operational;
+  if (n.fault_active) {
+    // A reset does not repair the simulated fault: the drive comes back in fault (13) and
+    // reports it again, and fault resets stay refused until the fault is switched off.
+    n.state = co::drive_fault_occurs().state;
+    ++n.transitions;
+    if (!n.silent) send_emcy(n, n.fault_code, co::error_register::kGeneric | co::error_register::kCurrent);
+  }
 }
 
 void DriveSim::start(std::uint64_t now_us) {
@@ -169,7 +281,17 @@ void DriveSim::send_emcy(NodeView& n, std::uint16_t code, std::uint8_t reg) {
   if (co::encode_emcy(e, &f) == co::CodecStatus::ok && send(f)) ++n.emcys;
 }
 
-void DriveSim::apply(const FaultEvent& e) {
+bool DriveSim::schedule(const FaultEvent& e) {
+  if (e.at_sync == 0 || !validate_fault(e, nullptr)) return false;
+  if (e.node != 0 && std::none_of(nodes_.begin(), nodes_.end(), [&](const NodeView& n) { return n.params.node == e.node; })) {
+    return false;
+  }
+  schedule_.push_back(e);
+  return true;
+}
+
+bool DriveSim::apply(const FaultEvent& e) {
+  if (!validate_fault(e, nullptr)) return false;
   for (NodeView& n : nodes_) {
     if (e.node != 0 && e.node != n.params.node) continue;
     switch (e.kind) {
@@ -201,6 +323,7 @@ void DriveSim::apply(const FaultEvent& e) {
         break;
     }
   }
+  return true;
 }
 
 void DriveSim::send_garbage(NodeView& n) {
@@ -298,7 +421,7 @@ void DriveSim::on_rpdo(NodeView& n, const hal::CanFrame& f) {
 void DriveSim::on_sync(std::uint64_t now_us) {
   ++sync_count_;
   for (const FaultEvent& e : schedule_) {
-    if (e.at_sync == sync_count_) apply(e);
+    if (e.at_sync == sync_count_) (void)apply(e);  // validated by schedule()
   }
   double dt = options_.nominal_sync_period_us * 1e-6;
   if (!options_.fixed_interpolation_period && last_sync_us_ != 0 && now_us > last_sync_us_) {

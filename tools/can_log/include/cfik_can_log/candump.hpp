@@ -1,9 +1,12 @@
 // The `candump -L` log format (can-utils): one frame a line,
 //   (1700000000.123456) vcan0 123#DEADBEEF
-// classic frames `ID#DATA` (ID: 3 hex digits standard, 8 extended), remote frames `ID#R[len]`,
-// error frames as 8-digit ids with CAN_ERR_FLAG (0x20000000) set and 8 data bytes, CAN FD
-// frames `ID##F` + DATA (F = the flags nibble). A writer (CandumpLogger, a CanTransport
-// decorator that logs every frame its inner transport sends or receives) and a line parser.
+// classic frames `ID#DATA` (ID: 3 hex digits standard, 8 extended, at most 1FFFFFFF), an 8-byte
+// frame's len8 DLC as a `_D` suffix (D = 9..F), remote frames `ID#R[len[_D]]`, error frames as
+// 8-digit ids with CAN_ERR_FLAG (0x20000000) set and 8 data bytes (never remote, never FD), CAN
+// FD frames `ID##F` + DATA (F = the flags nibble; 0..8, 12, 16, 20, 24, 32, 48 or 64 bytes). The
+// parser refuses what candump never writes (e.g. the RTR/EFF flag bits 30/31 in an 8-digit id).
+// A writer (CandumpLogger, a CanTransport decorator that logs every frame its inner transport
+// sends or receives) and a line parser.
 // Tool code (stdio), never in hal/ or firmware/.
 #pragma once
 

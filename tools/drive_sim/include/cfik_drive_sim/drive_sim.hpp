@@ -7,7 +7,8 @@
 // applied at the next SYNC (so a target sent after SYNC n is applied at SYNC n+1), CSP position
 // following with a first-order lag and a velocity limit, and one TPDO {statusword, position
 // actual} answering every SYNC. Injectable faults: stop answering, drive fault with EMCY,
-// wrong statusword, late TPDOs, garbage frames; now or scheduled at a SYNC count.
+// wrong statusword, late TPDOs, garbage frames; now or scheduled at a SYNC count. A simulated
+// drive fault survives an NMT reset: the drive boots back into fault and sends its EMCY again.
 #pragma once
 
 #include <cstdint>
@@ -43,9 +44,16 @@ struct SimOptions {
 
 enum class FaultKind : std::uint8_t { silent, drive_fault, wrong_statusword, late_pdo, garbage };
 
-/// A fault switched on (on = true, with arg) or off at SYNC number at_sync (1 = the first SYNC).
-/// arg: drive_fault = EMCY error code, wrong_statusword = the statusword sent, late_pdo = SYNCs
-/// of delay, garbage = frames per SYNC.
+/// The most garbage frames per SYNC (garbage:N) and the longest TPDO delay in SYNCs
+/// (late_pdo:N) a fault may ask for.
+inline constexpr std::uint32_t kMaxGarbagePerSync = 1000;
+inline constexpr std::uint32_t kMaxLateSyncs = 1000;
+
+/// A fault switched on (on = true, with arg) or off at SYNC number at_sync (1 = the first SYNC;
+/// 0 is not a SYNC number: schedule() refuses it). arg (only with on): drive_fault = EMCY error
+/// code 0x0001..0xFFFF (0x0000 would mean "error reset"), wrong_statusword = the statusword
+/// sent (0..0xFFFF), late_pdo = SYNCs of delay (1..kMaxLateSyncs), garbage = frames per SYNC
+/// (1..kMaxGarbagePerSync); silent takes none.
 struct FaultEvent {
   std::uint64_t at_sync = 0;
   std::uint8_t node = 0;  ///< 0 = every node
@@ -54,13 +62,29 @@ struct FaultEvent {
   std::uint32_t arg = 0;
 };
 
+/// Checks e.node (0..127) and e.arg against the ranges above (at_sync is not checked: apply()
+/// ignores it). Returns false with a message on error.
+bool validate_fault(const FaultEvent& e, std::string* error);
+
+/// Strict unsigned numbers: decimal digits only (no sign, no space, no leading zero: "010" is
+/// refused rather than read as octal or as ten); parse_number also takes explicit hex "0x1F".
+/// False on anything else or on overflow of 64 bits.
+bool parse_decimal(const std::string& s, std::uint64_t* v);
+bool parse_number(const std::string& s, std::uint64_t* v);
+
 /// Parses "SYNC NODE KIND on|off [ARG]" (or the compact CLI form "NODE:KIND[:ARG]@SYNC", and
 /// "NODE:KIND:off@SYNC"); kind names: silent, drive_fault, wrong_statusword, late_pdo, garbage.
-/// Returns false with a message on error.
-bool parse_fault_line(const std::string& line, FaultEvent* out, std::string* error);
-bool parse_fault_spec(const std::string& spec, FaultEvent* out, std::string* error);
+/// SYNC (1..2^64-1) and NODE (0 = all, 1..127) are decimal; ARG is decimal or 0x hex, in the
+/// range of its kind (FaultEvent); without ARG the defaults are drive_fault 0x2310,
+/// wrong_statusword 0x0040, late_pdo 1, garbage 1. With bus_nodes, a NODE other than 0 must be
+/// one of them. Returns false with a message on error.
+bool parse_fault_line(const std::string& line, FaultEvent* out, std::string* error,
+                      const std::vector<std::uint8_t>* bus_nodes = nullptr);
+bool parse_fault_spec(const std::string& spec, FaultEvent* out, std::string* error,
+                      const std::vector<std::uint8_t>* bus_nodes = nullptr);
 /// A schedule file: one parse_fault_line per line, '#' comments; errors name file:line.
-bool load_fault_schedule(const std::string& path, std::vector<FaultEvent>* out, std::string* error);
+bool load_fault_schedule(const std::string& path, std::vector<FaultEvent>* out, std::string* error,
+                         const std::vector<std::uint8_t>* bus_nodes = nullptr);
 
 const char* to_string(FaultKind k);
 
@@ -93,10 +117,12 @@ class DriveSim {
   void start(std::uint64_t now_us);
   /// Takes every received frame and acts on it; produces heartbeats that are due.
   void poll(std::uint64_t now_us);
-  /// Applies a fault now (at_sync ignored).
-  void apply(const FaultEvent& e);
-  /// Queues a fault for its SYNC.
-  void schedule(const FaultEvent& e) { schedule_.push_back(e); }
+  /// Applies a fault now (at_sync ignored). False (nothing applied) when validate_fault
+  /// refuses it.
+  bool apply(const FaultEvent& e);
+  /// Queues a fault for its SYNC. False (not queued) for at_sync 0, a node not on this bus, or
+  /// an event validate_fault refuses.
+  bool schedule(const FaultEvent& e);
 
   std::size_t node_count() const { return nodes_.size(); }
   const NodeView& node(std::size_t i) const { return nodes_[i]; }

@@ -11,7 +11,7 @@ namespace cfik::hal {
 class FrameRing {
  public:
   FrameRing() = default;
-  /// Binds the ring to slots[0..capacity); the caller keeps the storage alive.
+  /// Binds the ring to slots[0..capacity); the caller keeps the storage alive. Real-time safe: yes.
   FrameRing(CanFrame* slots, std::size_t capacity) noexcept : slots_(slots), capacity_(capacity) {}
 
   /// Appends a copy of f; false (and no change) when full. Real-time safe: yes.
@@ -31,6 +31,7 @@ class FrameRing {
     return true;
   }
 
+  /// Empties the ring and reads its fill. Real-time safe: yes (all five).
   void clear() noexcept { head_ = size_ = 0; }
   std::size_t size() const noexcept { return size_; }
   std::size_t capacity() const noexcept { return capacity_; }

@@ -1,7 +1,9 @@
 // cfik::hal::SocketCanTransport: CanTransport over a Linux SocketCAN raw socket (vcan or a
 // real controller). Non-blocking; receive filters for the configured ids (CAN_RAW_FILTER);
 // controller error frames enabled (CAN_RAW_ERR_FILTER); kernel receive timestamps
-// (SO_TIMESTAMP). The header is OS-free; only the .cpp includes Linux headers.
+// (SO_TIMESTAMP); frames the kernel dropped on a full receive queue counted in rx_dropped
+// (SO_RXQ_OVFL, reported with the next frame received). The header is OS-free; only the .cpp
+// includes Linux headers.
 //
 // On a kernel without CAN support open() fails with OpenStatus::no_can_support and the
 // transport stays closed: send() and receive() then return error, nothing crashes.
@@ -59,6 +61,7 @@ class SocketCanTransport final : public CanTransport {
   /// Closes the socket (no-op when closed). Real-time safe: no.
   void close() noexcept;
 
+  /// Whether open() succeeded and close() has not been called since. Real-time safe: yes.
   bool is_open() const noexcept { return fd_ >= 0; }
 
   /// The errno of the last failed OS call (0 if none). Real-time safe: yes.
@@ -70,8 +73,9 @@ class SocketCanTransport final : public CanTransport {
   /// write(2) of one frame; ENOBUFS / EAGAIN (queue full) -> would_block. Real-time safe: yes.
   SendStatus send(const CanFrame& frame) override;
 
-  /// recvmsg(2) with MSG_DONTWAIT; fills timestamp_us from SO_TIMESTAMP. Error frames come
-  /// back with err = true and id = can_error class bits. Real-time safe: yes.
+  /// recvmsg(2) with MSG_DONTWAIT; fills timestamp_us from SO_TIMESTAMP and adds the kernel's
+  /// new drops (SO_RXQ_OVFL) to rx_dropped. Error frames come back with err = true and id =
+  /// can_error class bits. Real-time safe: yes.
   ReceiveStatus receive(CanFrame* out) override;
 
  private:
@@ -79,6 +83,7 @@ class SocketCanTransport final : public CanTransport {
 
   int fd_ = -1;
   int last_errno_ = 0;
+  std::uint32_t kernel_drops_ = 0;  ///< the last SO_RXQ_OVFL count seen
 };
 
 }  // namespace cfik::hal
