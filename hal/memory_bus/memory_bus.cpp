@@ -1,7 +1,6 @@
 #include "cfik_hal/memory_bus/memory_bus.hpp"
 
 #include <limits>
-#include <stdexcept>
 
 namespace cfik::hal {
 
@@ -31,20 +30,18 @@ void MemoryEndpoint::deliver(const CanFrame& frame) noexcept {
 namespace {
 
 // Checked before anything is allocated: a wrapped product allocated too few frames, and the
-// first send wrote past them.
-std::size_t frame_count(std::size_t endpoints, std::size_t queue_depth) {
-  if (queue_depth != 0 && endpoints > std::numeric_limits<std::size_t>::max() / queue_depth) {
-    throw std::length_error("MemoryBus: endpoints * queue_depth does not fit size_t");
-  }
-  return endpoints * queue_depth;
+// first send wrote past them. The HAL builds without exceptions (the Cortex-M7 image), so a size
+// that does not fit makes a bus without endpoints.
+bool fits(std::size_t endpoints, std::size_t queue_depth) {
+  return queue_depth == 0 || endpoints <= std::numeric_limits<std::size_t>::max() / queue_depth;
 }
 
 }  // namespace
 
 MemoryBus::MemoryBus(std::size_t endpoints, std::size_t queue_depth)
-    : count_(endpoints),
-      storage_(std::make_unique<CanFrame[]>(frame_count(endpoints, queue_depth))),
-      endpoints_(std::make_unique<MemoryEndpoint[]>(endpoints)) {
+    : count_(fits(endpoints, queue_depth) ? endpoints : 0),
+      storage_(std::make_unique<CanFrame[]>(count_ * queue_depth)),
+      endpoints_(std::make_unique<MemoryEndpoint[]>(count_)) {
   for (std::size_t i = 0; i < count_; ++i) {
     endpoints_[i].attach(this, i, FrameRing(storage_.get() + i * queue_depth, queue_depth));
   }

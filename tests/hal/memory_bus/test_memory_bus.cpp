@@ -4,7 +4,6 @@
 
 #include <cstring>
 #include <limits>
-#include <stdexcept>
 
 #include "alloc_counter.hpp"
 #include "cfik_hal/memory_bus/frame_ring.hpp"
@@ -44,7 +43,9 @@ TEST(FrameRing, FifoWrapFullEmpty) {
 // 2 x (SIZE_MAX / 2 + 1) wrapped to 0 frames, and the first send overflowed the heap buffer.
 TEST(MemoryBus, QueueSizeThatDoesNotFitIsRefused) {
   const std::size_t half = std::numeric_limits<std::size_t>::max() / 2 + 1;
-  EXPECT_THROW(MemoryBus(2, half), std::length_error);
+  MemoryBus wrapped(2, half);
+  EXPECT_EQ(wrapped.endpoint_count(), 0u);
+  EXPECT_EQ(wrapped.endpoint(0), nullptr);
   MemoryBus empty(3, 0);  // no queue at all is a valid (always dropping) bus
   EXPECT_EQ(empty.endpoint_count(), 3u);
 }

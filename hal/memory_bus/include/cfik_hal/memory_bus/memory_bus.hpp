@@ -56,8 +56,8 @@ class MemoryEndpoint final : public CanTransport {
 class MemoryBus {
  public:
   /// A bus with `endpoints` endpoints, each with a receive queue of `queue_depth` frames.
-  /// Throws std::length_error when endpoints * queue_depth does not fit size_t (std::bad_alloc
-  /// when it does not fit memory): a test fixture, never on the real-time path.
+  /// When endpoints * queue_depth does not fit size_t the bus has no endpoints
+  /// (endpoint_count() 0, endpoint() nullptr): a test fixture, never on the real-time path.
   /// Real-time safe: no.
   MemoryBus(std::size_t endpoints, std::size_t queue_depth);
   MemoryBus(const MemoryBus&) = delete;
