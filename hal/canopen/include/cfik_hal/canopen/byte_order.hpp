@@ -1,5 +1,6 @@
 // Little-endian field access for CANopen payloads (CiA 301: all multi-byte values are LE).
 // Callers check the frame length first; these read and write exactly the bytes named.
+// Real-time safe: yes (every function in this file).
 #pragma once
 
 #include <cstdint>

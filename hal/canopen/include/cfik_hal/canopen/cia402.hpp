@@ -133,6 +133,7 @@ ControlwordStep next_controlword(Cia402State state, Cia402Goal goal,
 /// Whether the state is the goal's end state. Real-time safe: yes.
 bool goal_reached(Cia402State state, Cia402Goal goal) noexcept;
 
+/// The state's name (a static string). Real-time safe: yes.
 const char* to_string(Cia402State state) noexcept;
 
 }  // namespace cfik::hal::canopen

@@ -21,6 +21,8 @@ inline constexpr std::uint32_t kSdoRxBase = 0x600;  // client -> server
 inline constexpr std::uint32_t kHeartbeatBase = 0x700;
 }  // namespace cob
 
+/// Range checks and COB-ID arithmetic (CiA 301 predefined connection set). Real-time safe: yes
+/// (these six).
 constexpr bool valid_node_id(std::uint8_t node) noexcept {
   return node >= kMinNodeId && node <= kMaxNodeId;
 }

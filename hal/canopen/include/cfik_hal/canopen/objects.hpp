@@ -52,6 +52,7 @@ inline constexpr std::int8_t kModeCsp = static_cast<std::int8_t>(OperationMode::
 inline constexpr std::uint8_t kPdoTransmissionSynchronous = 1;
 
 /// A PDO mapping entry (0x1600.. / 0x1A00.. sub n): index << 16 | sub << 8 | bit length.
+/// Real-time safe: yes.
 constexpr std::uint32_t pdo_mapping_entry(std::uint16_t index, std::uint8_t sub,
                                           std::uint8_t bits) noexcept {
   return (static_cast<std::uint32_t>(index) << 16) | (static_cast<std::uint32_t>(sub) << 8) | bits;

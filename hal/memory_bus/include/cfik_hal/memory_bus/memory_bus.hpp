@@ -39,6 +39,7 @@ class MemoryEndpoint final : public CanTransport {
   /// Frames waiting in this endpoint's receive queue. Real-time safe: yes.
   std::size_t pending() const noexcept { return rx_.size(); }
 
+  /// This endpoint's index on its bus. Real-time safe: yes.
   std::size_t index() const noexcept { return index_; }
 
  private:
@@ -65,10 +66,12 @@ class MemoryBus {
 
   /// Endpoint i, or nullptr when i >= endpoint_count(). Real-time safe: yes.
   MemoryEndpoint* endpoint(std::size_t i) noexcept;
+  /// Real-time safe: yes.
   std::size_t endpoint_count() const noexcept { return count_; }
 
   /// The bus clock (us) stamped on delivered frames; the test advances it. Real-time safe: yes.
   void set_time_us(std::uint64_t t_us) noexcept { now_us_ = t_us; }
+  /// The bus clock (us). Real-time safe: yes.
   std::uint64_t time_us() const noexcept { return now_us_; }
 
   /// Delivers a controller error frame (id = can_error class bits, data[1] = controller

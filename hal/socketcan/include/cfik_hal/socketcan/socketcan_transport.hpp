@@ -52,6 +52,7 @@ const char* describe(OpenStatus status) noexcept;
 class SocketCanTransport final : public CanTransport {
  public:
   SocketCanTransport() = default;
+  /// Closes the socket. Real-time safe: no.
   ~SocketCanTransport() override;
 
   /// Opens, configures and binds the socket; on failure everything is released and the
