@@ -469,15 +469,44 @@ TEST(TrackStatic, AnEvadingStepNeverPushesDeeperIntoABox) {
       const double g0 = box_gap(c.col(k), b, rk);
       if (g0 >= 0.0) continue;
       ++penetrating;
-      // The step's end and its midpoint, as the check looks at them.
-      EXPECT_GE(box_gap(c1.col(k), b, rk), g0 - 1e-9) << "trial " << trial << " sphere " << k;
-      EXPECT_GE(box_gap(0.5 * (c.col(k) + c1.col(k)), b, rk), g0 - 1e-9) << "trial " << trial << " sphere " << k;
+      // Anywhere along the step (the centres move on a line between the two evaluations).
+      for (int i = 1; i <= 64; ++i) {
+        const double s = i / 64.0;
+        EXPECT_GE(box_gap((1.0 - s) * c.col(k) + s * c1.col(k), b, rk), g0 - 1e-9)
+            << "trial " << trial << " sphere " << k << " at s = " << s;
+      }
     }
   }
   // The cases really exercise the rule.
   EXPECT_GT(evading, 20);
   EXPECT_GT(penetrating, 20);
   RecordProperty("evading_steps", evading);
+}
+
+// The distance to a convex shape is convex along a line, so a step can go deeper between the
+// samples an earlier check looked at (the middle and the end) and come back: a sphere sliding
+// past a box's edge, and one passing a cylinder's side (from a review; both were "not worse").
+TEST(TrackStatic, AnEvadingStepThatDipsDeeperMidStepIsWorseThanHolding) {
+  using M1 = Eigen::Matrix<double, 3, 1>;
+  const std::array<double, 1> r_box = {0.05}, r_cyl = {0.1};
+  cfik::Scene<double> boxes;
+  cfik::BoxObstacle<double> b;
+  b.half_extents_m = Eigen::Vector3d(1, 1, 1);
+  ASSERT_EQ(boxes.add_box(b), cfik::AddResult::ok);
+  // Gap -0.15 at the start and the middle, -0.146 at the end, -0.151333 at s = 1/3.
+  const M1 p0_box(0.9, 0.896, 0.0), p1_box(0.896, 0.904, 0.0);
+  EXPECT_TRUE((cfik::swept_contact_worse_than_hold<double, 1>(p0_box, p1_box, r_box, boxes, 0.01, 0.0, -1)));
+  // Straight out of the box: never deeper, not worse.
+  EXPECT_FALSE((cfik::swept_contact_worse_than_hold<double, 1>(p0_box, M1(0.91, 0.896, 0.0), r_box, boxes, 0.01, 0.0, -1)));
+  cfik::Scene<double> cylinders;
+  cfik::CylinderObstacle<double> c;
+  c.radius_m = 0.1;
+  c.half_length_m = 1.0;
+  ASSERT_EQ(cylinders.add_cylinder(c), cfik::AddResult::ok);
+  // Gap -0.0099836 at the start and the middle, -0.01 at y = 0 (s = 1/4), -0.00985 at the end.
+  const M1 p0_cyl(0.19, -0.0025, 0.0), p1_cyl(0.19, 0.0075, 0.0);
+  EXPECT_TRUE((cfik::swept_contact_worse_than_hold<double, 1>(p0_cyl, p1_cyl, r_cyl, cylinders, 0.01, 0.0, -1)));
+  EXPECT_FALSE((cfik::swept_contact_worse_than_hold<double, 1>(p0_cyl, M1(0.2, -0.0025, 0.0), r_cyl, cylinders, 0.01, 0.0, -1)));
 }
 
 // A psi that is not a number must count as a collision, never as clear: every caller reads

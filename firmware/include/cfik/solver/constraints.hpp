@@ -63,16 +63,16 @@ inline S unsafe_if_not_finite(S psi) noexcept {
   return std::isfinite(psi) ? psi : std::numeric_limits<S>::infinity();
 }
 
-// Whether a sphere of radius rr that penetrates the static shape (signed distance sd, pose X_BO)
-// at p0 is deeper in it at the middle or the end of the step p0 -> p0 + dp: its signed gap smaller
-// by more than tol (NaN counts as deeper).
-template <typename S, class SignedDistance>
-inline bool deeper_in_static(const SignedDistance& sd, const Pose<S>& X_BO, const Vec3<S>& p0, const Vec3<S>& dp, S rr,
-                             S tol) noexcept {
-  Vec3<S> grad;
-  const auto gap = [&](const Vec3<S>& p) { return sd(Vec3<S>(X_BO.R.transpose() * (p - X_BO.p)), grad) - rr; };
-  const S g0 = gap(p0);
-  return !(gap(Vec3<S>(p0 + S(0.5) * dp)) >= g0 - tol) || !(gap(Vec3<S>(p0 + dp)) >= g0 - tol);
+// Whether a sphere that penetrates a static shape at the start of a step is deeper in it at some
+// time of the step: the smallest signed distance of its centre over the whole segment (`swept`,
+// the swept psi with tau = the step) below the start's (`start`) by more than tol. The whole
+// segment, not sampled points: the distance to a convex shape is convex along a line, so it can
+// dip between samples (a sphere sliding past a box edge went 1.3 mm deeper between s = 0 and the
+// middle, with the middle and the end no deeper). The swept minimum is a lower bound of the true
+// one, so this errs towards "deeper". NaN counts as deeper.
+template <typename S>
+inline bool deeper_in_static(const vo::PsiStatic<S>& start, const vo::PsiStatic<S>& swept, S tol) noexcept {
+  return !(swept.min_sd_m >= start.min_sd_m - tol);
 }
 
 }  // namespace solver_detail
@@ -176,8 +176,8 @@ inline void evaluate_constraints(const Eigen::Matrix<S, 3, M>& p_BS, const Eigen
 /// True when a sphere of radius rr (margin included) moving from p0 by dp during [0, dt_s]
 /// touches a static box or cylinder it did not touch at the start (through their VO with
 /// tau = dt_s, i.e. the swept segment). With `deeper_than_start` (the evading test), a shape the
-/// sphere already penetrates at the start counts too when the sphere is deeper in it at the middle
-/// or the end of the step (by more than tol): holding keeps a static penetration as it is.
+/// sphere already penetrates at the start counts too when the sphere gets deeper in it at any
+/// time of the step (by more than tol): holding keeps a static penetration as it is.
 template <typename S, class SceneT>
 inline bool swept_contact_static(const Vec3<S>& p0, const Vec3<S>& dp, S rr, const SceneT& scene, S dt_s,
                                  bool deeper_than_start = false, S tol = S(0)) noexcept {
@@ -187,28 +187,25 @@ inline bool swept_contact_static(const Vec3<S>& p0, const Vec3<S>& dp, S rr, con
   for (int i = 0; i < scene.box_count(); ++i) {
     const auto& o = scene.box(i);
     if ((p0 - o.X_BO.p).norm() - solver_detail::bounding_radius(o.half_extents_m) - rr > travel) continue;
-    if (vo::sphere_box(p0, rr, zero, o.X_BO, o.half_extents_m, dt_s).overlap) {
-      if (deeper_than_start &&
-          solver_detail::deeper_in_static(vo::detail::BoxSignedDistance<S>{o.half_extents_m}, o.X_BO, p0, dp, rr, tol)) {
-        return true;
-      }
+    const auto swept = [&] { return vo::sphere_box(p0, rr, v, o.X_BO, o.half_extents_m, dt_s); };
+    const auto start = vo::sphere_box(p0, rr, zero, o.X_BO, o.half_extents_m, dt_s);
+    if (start.overlap) {
+      if (deeper_than_start && solver_detail::deeper_in_static(start, swept(), tol)) return true;
       continue;
     }
-    if (!(vo::sphere_box(p0, rr, v, o.X_BO, o.half_extents_m, dt_s).value <= S(0))) return true;  // NaN: contact
+    if (!(swept().value <= S(0))) return true;  // NaN: contact
   }
   for (int i = 0; i < scene.cylinder_count(); ++i) {
     const auto& o = scene.cylinder(i);
     const S bound = std::sqrt(o.radius_m * o.radius_m + o.half_length_m * o.half_length_m);
     if ((p0 - o.X_BO.p).norm() - bound - rr > travel) continue;
-    if (vo::sphere_cylinder(p0, rr, zero, o.X_BO, o.radius_m, o.half_length_m, dt_s).overlap) {
-      if (deeper_than_start &&
-          solver_detail::deeper_in_static(vo::detail::CylinderSignedDistance<S>{o.radius_m, o.half_length_m}, o.X_BO, p0,
-                                          dp, rr, tol)) {
-        return true;
-      }
+    const auto swept = [&] { return vo::sphere_cylinder(p0, rr, v, o.X_BO, o.radius_m, o.half_length_m, dt_s); };
+    const auto start = vo::sphere_cylinder(p0, rr, zero, o.X_BO, o.radius_m, o.half_length_m, dt_s);
+    if (start.overlap) {
+      if (deeper_than_start && solver_detail::deeper_in_static(start, swept(), tol)) return true;
       continue;
     }
-    if (!(vo::sphere_cylinder(p0, rr, v, o.X_BO, o.radius_m, o.half_length_m, dt_s).value <= S(0))) return true;
+    if (!(swept().value <= S(0))) return true;
   }
   return false;
 }
@@ -228,7 +225,7 @@ inline S swept_min_gap(const Vec3<S>& d0, const Vec3<S>& w, S R) noexcept {
 /// would: against a sphere obstacle, a smallest gap over the step or a final gap that is
 /// negative and below holding's; against a static box or cylinder, any contact the sphere did not
 /// already have (holding never touches a static shape it does not touch), or a penetration it had
-/// made deeper at the middle or end of the step (holding keeps it as it is). The acceptance test
+/// made deeper at any time of the step (holding keeps it as it is). The acceptance test
 /// of an evading step: when every step collides, the arm must still move away rather than be
 /// run into. Exact, no neighbour filter.
 template <typename S, int M, class SceneT>

@@ -8,8 +8,9 @@ namespace cfik::vo {
 
 /// True when an obstacle must be taken into account for sphere S_m:
 ///   gap_m <= max(nr_factor * r_m, (speed_A_mps + vmax_m_mps) * tau_s).
-/// gap_m (m) is the surface gap, ||p_A - p_m|| - r_m - r_A (negative when overlapping; for a
-/// static shape, its signed distance to p_m minus r_m); r_m (m) the sphere's radius; nr_factor
+/// gap_m (m) is the surface gap, ||p_A - p_m|| - r_m - r_A - margin (negative when overlapping;
+/// for a static shape the gap to its bounding sphere, which never overstates the distance to the
+/// shape; the solver's callers in constraints.hpp); r_m (m) the sphere's radius; nr_factor
 /// (1) the paper's neighbour factor (5); speed_A_mps (m/s) the obstacle's speed, 0 for static
 /// shapes; vmax_m_mps (m/s) a bound on the sphere's own speed; tau_s (s) the time window. The
 /// second term is the farthest the gap can close within tau, so an obstacle outside the region
