@@ -4,6 +4,7 @@ Needs the paths of the two programs in CFIK_RUN and CFIK_SWEEP (ctest sets them)
 library only; plots are off (tests/tools/plot covers plot_run.py).
 """
 
+import csv
 import json
 import os
 import subprocess
@@ -102,6 +103,36 @@ class CliTest(unittest.TestCase):
         self.assertEqual(p.returncode, 0, p.stderr)
         with open(os.path.join(self.dir, "one", "summary.json")) as f:
             self.assertEqual(json.load(f)["arms"], ["a"])
+
+
+    def test_report_run_reproduces_its_sweep_row(self):
+        # Scenario A, cut short, so the person's draw (offset, speed, start, size) matters.
+        here = os.path.dirname(os.path.abspath(__file__))
+        with open(os.path.join(here, "..", "..", "..", "tools", "scenarios", "paper_a_human.yaml")) as f:
+            text = f.read()
+        self.assertIn("duration_s: 27", text)
+        scenario = os.path.join(self.dir, "a_short.yaml")
+        with open(scenario, "w") as f:
+            f.write(text.replace("duration_s: 27", "duration_s: 6"))
+        sweep = os.path.join(self.dir, "sweep_a")
+        p = run(self.cfik_sweep, scenario, "--runs", "3", "--seed", "4", "--rate", "25", "--out", sweep, "--threads", "2")
+        self.assertIn(p.returncode, (0, 1), p.stderr)
+        with open(os.path.join(sweep, "runs.csv")) as f:
+            rows = list(csv.DictReader(f))
+        self.assertEqual(len(rows), 3)
+        self.assertEqual(len({r["dx_m"] for r in rows}), 3, "the runs drew the same person")
+        for r in rows:
+            out = os.path.join(self.dir, "run_" + r["run"])
+            p = run(self.cfik_sweep, scenario, "--runs", "3", "--seed", "4", "--rate", "25", "--out", out,
+                    "--report-run", r["run"])
+            self.assertIn(p.returncode, (0, 1), p.stderr)
+            with open(os.path.join(out, "summary.json")) as f:
+                one = json.load(f)
+            self.assertEqual(one["collisions"], int(r["collisions"]), r)
+            self.assertEqual(one["holds"], int(r["holds"]), r)
+            self.assertEqual(one["limit_violations"], int(r["limit_violations"]), r)
+            self.assertAlmostEqual(one["min_clearance_m"], float(r["min_clearance_m"]), places=5)
+            self.assertAlmostEqual(one["max_ee_error_m"], float(r["max_ee_error_m"]), places=5)
 
 
 if __name__ == "__main__":
