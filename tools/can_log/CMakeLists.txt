@@ -10,6 +10,6 @@ target_link_libraries(cfik_can_log PUBLIC cfik_bus_config cfik_hal_canopen)
 cfik_default_warnings(cfik_can_log)
 
 add_executable(cfik_can_replay src/replay_main.cpp)
-target_link_libraries(cfik_can_replay PRIVATE cfik_can_log)
+target_link_libraries(cfik_can_replay PRIVATE cfik_can_log cfik_args)
 set_target_properties(cfik_can_replay PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
 cfik_default_warnings(cfik_can_replay)

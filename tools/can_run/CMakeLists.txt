@@ -5,6 +5,6 @@ if(NOT CFIK_BUILD_PROGRAMS OR NOT TARGET cfik_hal_socketcan OR NOT TARGET cfik_c
   return()
 endif()
 add_executable(cfik_can_run main.cpp)
-target_link_libraries(cfik_can_run PRIVATE cfik_cell cfik_can_log cfik_bus_config cfik_hal_socketcan)
+target_link_libraries(cfik_can_run PRIVATE cfik_cell cfik_can_log cfik_bus_config cfik_hal_socketcan cfik_args)
 set_target_properties(cfik_can_run PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
 cfik_default_warnings(cfik_can_run)

@@ -40,6 +40,7 @@
 #include <string>
 #include <vector>
 
+#include "cfik_args/parse_number.hpp"
 #include "cfik_bus_config/bus_config.hpp"
 #include "cfik_can_log/candump.hpp"
 #include "cfik_cell/cell.hpp"
@@ -215,14 +216,7 @@ int main(int argc, char** argv) {
     };
     auto num = [&](double* d) {
       std::string v;
-      if (!val(&v)) return false;
-      try {
-        std::size_t pos = 0;
-        *d = std::stod(v, &pos);
-        return pos == v.size() && std::isfinite(*d);
-      } catch (...) {
-        return false;
-      }
+      return val(&v) && cfik::args::parse_finite(v, d);
     };
     std::string v;
     if (a == "--bus-config") {
@@ -276,12 +270,14 @@ int main(int argc, char** argv) {
   if (rate <= 0) rate = 1e6 / bus->cycle_period_us;  // the bus file's SYNC period
   scenario->rate_hz = rate;
   if (duration > 0) scenario->duration_s = duration;
-  // Every cycle is a row kept in memory; a run too long to hold is refused before any drive starts.
+  // Every cycle is a row kept in memory, reserved before the first cycle so the loop never
+  // allocates; a run too long to hold is refused before any drive starts.
   const double cycles = std::floor(scenario->duration_s * rate) + 1;
   if (!(cycles <= static_cast<double>(kMaxCycles))) {
     return usage("duration x rate is " + std::to_string(static_cast<long long>(cycles)) + " cycles; at most " +
                  std::to_string(kMaxCycles) + " are recorded");
   }
+  const auto n_cycles = static_cast<std::size_t>(cycles);
   const auto period_us = static_cast<std::uint64_t>(std::lround(1e6 / rate));
   if (period_us != bus->cycle_period_us) {
     std::cerr << "cfik_can_run: note: cycle " << period_us << " us, the bus file says " << bus->cycle_period_us
@@ -410,8 +406,6 @@ int main(int argc, char** argv) {
     }
   }
 
-  // Reserved before the first cycle so the loop never allocates (bounded by kMaxCycles above).
-  const auto n_cycles = static_cast<std::size_t>(std::floor(scenario->duration_s * scenario->rate_hz)) + 1;
   std::vector<CycleRow> rows;
   rows.reserve(n_cycles + 16);
   co::CspMaster master(logger, bus->master_options());

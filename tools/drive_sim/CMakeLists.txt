@@ -8,7 +8,7 @@ cfik_default_warnings(cfik_drive_sim_core)
 
 if(TARGET cfik_bus_config)
   add_library(cfik_drive_sim_cli STATIC src/cli.cpp)
-  target_link_libraries(cfik_drive_sim_cli PUBLIC cfik_drive_sim_core cfik_bus_config cfik_hal_canopen)
+  target_link_libraries(cfik_drive_sim_cli PUBLIC cfik_drive_sim_core cfik_bus_config cfik_hal_canopen PRIVATE cfik_args)
   cfik_default_warnings(cfik_drive_sim_cli)
 endif()
 

@@ -17,7 +17,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <mutex>
 #include <sstream>
@@ -41,16 +40,6 @@ struct Outcome {
   int collisions = 0, limit_violations = 0, holds = 0;
   double min_clearance_m = 0, max_ee_error_m = 0, step_us_median = 0;
 };
-
-// Writes text to path; false (with a message on stderr) when it could not be written whole.
-bool write_text(const std::string& path, const std::string& text) {
-  std::ofstream f(path);
-  f << text;
-  f.close();
-  if (f) return true;
-  std::cerr << "cfik_sweep: cannot write " << path << "\n";
-  return false;
-}
 
 }  // namespace
 
@@ -193,7 +182,11 @@ int main(int argc, char** argv) {
     << ", \"max\": " << cfik::cell::json_number(cfik::sweep::percentile(ee, 1.0)) << "},\n  \"colliding_runs\": [";
   for (std::size_t i = 0; i < colliding.size() && i < 50; ++i) j << (i ? ", " : "") << colliding[i];
   j << "]\n}\n";
-  if (!write_text(out + "/runs.csv", csv.str()) || !write_text(out + "/summary.json", j.str())) return 2;
+  if (!cfik::cell::write_text_file(out + "/runs.csv", csv.str(), error) ||
+      !cfik::cell::write_text_file(out + "/summary.json", j.str(), error)) {
+    std::cerr << "cfik_sweep: " << error << "\n";
+    return 2;
+  }
   std::cout << j.str();
   return (collisions == 0 && violations == 0) ? 0 : 1;
 }

@@ -8,14 +8,13 @@
 // --sync-tolerance is a fraction 0..1 (not a percentage), --max-gap a number >= 1; both parsed
 // strictly. Exit status: 0 ok, 1 the check failed, 2 bad arguments (the message names the
 // argument) or an unreadable log (cannot be read, or no frame line in it).
-#include <cerrno>
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <optional>
 #include <string>
 
+#include "cfik_args/parse_number.hpp"
 #include "cfik_bus_config/bus_config.hpp"
 #include "cfik_can_log/candump.hpp"
 #include "cfik_can_log/replay.hpp"
@@ -26,17 +25,6 @@ int usage(const std::string& why) {
             << "\nusage: cfik_can_replay LOG [--check] [--bus-config FILE] [--quiet] [--strict-sync]\n"
                "                       [--sync-tolerance FRACTION (0.05; 0..1)] [--max-gap PERIODS (3; >= 1)]\n";
   return 2;
-}
-
-// A finite decimal number, the whole string ("5%", "abc", "", "nan" are not).
-bool parse_finite(const char* s, double* v) {
-  if (s == nullptr || *s == '\0' || *s == ' ' || *s == '\t') return false;
-  errno = 0;
-  char* end = nullptr;
-  const double x = std::strtod(s, &end);
-  if (*end != '\0' || errno == ERANGE || !std::isfinite(x)) return false;
-  *v = x;
-  return true;
 }
 }  // namespace
 
@@ -57,7 +45,7 @@ int main(int argc, char** argv) {
     } else if (a == "--sync-tolerance" && has_value) {
       const char* v = argv[++i];
       if (have_tol) return usage("--sync-tolerance given twice");
-      if (!parse_finite(v, &sync_tol) || sync_tol < 0.0 || sync_tol > 1.0) {
+      if (!cfik::args::parse_finite(v, &sync_tol) || sync_tol < 0.0 || sync_tol > 1.0) {
         return usage(std::string("bad --sync-tolerance '") + v +
                      "': a fraction of the SYNC intervals, 0..1 (0.05 = 5%; 0 = strict)");
       }
@@ -65,7 +53,7 @@ int main(int argc, char** argv) {
     } else if (a == "--max-gap" && has_value) {
       const char* v = argv[++i];
       if (have_gap) return usage("--max-gap given twice");
-      if (!parse_finite(v, &max_gap) || max_gap < 1.0) {
+      if (!cfik::args::parse_finite(v, &max_gap) || max_gap < 1.0) {
         return usage(std::string("bad --max-gap '") + v + "': a number of median SYNC periods >= 1");
       }
       have_gap = true;

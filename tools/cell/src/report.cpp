@@ -10,23 +10,6 @@
 namespace cfik::cell {
 namespace {
 
-bool write_file(const std::string& path, const std::string& text, std::string& error) {
-  std::ofstream f(path);
-  if (!f) {
-    error = "cannot write " + path;
-    return false;
-  }
-  f << text;
-  f.close();
-  if (!f) {
-    error = "writing " + path + " failed";
-    return false;
-  }
-  return true;
-}
-
-std::string num(double v, int precision = 6) { return json_number(v, precision); }
-
 // For a person: "n/a" where there was no sample (not the 1e9 or 0 a missing value used to read).
 std::string fixed(double v, int digits) {
   if (!std::isfinite(v)) return "n/a";
@@ -40,22 +23,37 @@ std::string metrics_json(const RunResult& r, const std::string& indent) {
   j << indent << "\"avoidance\": " << (r.avoidance ? "true" : "false") << ",\n";
   j << indent << "\"collisions\": " << r.collisions << ",\n";
   j << indent << "\"limit_violations\": " << r.limit_violations << ",\n";
-  j << indent << "\"min_clearance_m\": " << num(r.min_clearance_m) << ",\n";
-  j << indent << "\"max_ee_error_m\": " << num(r.max_ee_error_m) << ",\n";
+  j << indent << "\"min_clearance_m\": " << json_number(r.min_clearance_m) << ",\n";
+  j << indent << "\"max_ee_error_m\": " << json_number(r.max_ee_error_m) << ",\n";
   j << indent << "\"holds\": " << r.holds << ",\n";
-  j << indent << "\"step_us_median\": " << num(r.step_us_median) << ",\n";
-  j << indent << "\"step_us_max\": " << num(r.step_us_max) << ",\n";
+  j << indent << "\"step_us_median\": " << json_number(r.step_us_median) << ",\n";
+  j << indent << "\"step_us_max\": " << json_number(r.step_us_max) << ",\n";
   j << indent << "\"pairs\": [";
   for (std::size_t i = 0; i < r.pairs.size(); ++i) {
     const auto& p = r.pairs[i];
-    j << (i ? ", " : "") << "{\"pair\": " << json_string(p.name) << ", \"min_clearance_m\": " << num(p.min_clearance_m)
-      << ", \"t_min_s\": " << num(p.t_min_s) << ", \"collisions\": " << p.collision_events << "}";
+    j << (i ? ", " : "") << "{\"pair\": " << json_string(p.name) << ", \"min_clearance_m\": " << json_number(p.min_clearance_m)
+      << ", \"t_min_s\": " << json_number(p.t_min_s) << ", \"collisions\": " << p.collision_events << "}";
   }
   j << "]";
   return j.str();
 }
 
 }  // namespace
+
+bool write_text_file(const std::string& path, const std::string& text, std::string& error) {
+  std::ofstream f(path);
+  if (!f) {
+    error = "cannot write " + path;
+    return false;
+  }
+  f << text;
+  f.close();
+  if (!f) {
+    error = "writing " + path + " failed";
+    return false;
+  }
+  return true;
+}
 
 std::string json_number(double v, int precision) {
   if (!std::isfinite(v)) return "null";
@@ -99,13 +97,13 @@ bool write_traces(const RunResult& run, const std::string& dir, std::string& err
     csv << ",ee_error_m,ee_rot_error_rad,status,iterations,step_us,max_psi,target_x,target_y,target_z,ee_x,ee_y,ee_z\n";
     for (const auto& r : trace) {
       csv << fixed(r.t_s, 4);
-      for (double v : r.q) csv << "," << num(v, 9);
-      for (double v : r.q_cmd) csv << "," << num(v, 9);
-      csv << "," << num(r.ee_error_m) << "," << num(r.ee_rot_error_rad) << "," << r.status << "," << r.iterations << ","
-          << num(r.step_us, 4) << "," << num(r.max_psi) << "," << num(r.p_target_W.x()) << "," << num(r.p_target_W.y()) << ","
-          << num(r.p_target_W.z()) << "," << num(r.p_ee_W.x()) << "," << num(r.p_ee_W.y()) << "," << num(r.p_ee_W.z()) << "\n";
+      for (double v : r.q) csv << "," << json_number(v, 9);
+      for (double v : r.q_cmd) csv << "," << json_number(v, 9);
+      csv << "," << json_number(r.ee_error_m) << "," << json_number(r.ee_rot_error_rad) << "," << r.status << "," << r.iterations << ","
+          << json_number(r.step_us, 4) << "," << json_number(r.max_psi) << "," << json_number(r.p_target_W.x()) << "," << json_number(r.p_target_W.y()) << ","
+          << json_number(r.p_target_W.z()) << "," << json_number(r.p_ee_W.x()) << "," << json_number(r.p_ee_W.y()) << "," << json_number(r.p_ee_W.z()) << "\n";
     }
-    if (!write_file(dir + "/" + run.arm_names[a] + ".csv", csv.str(), error)) return false;
+    if (!write_text_file(dir + "/" + run.arm_names[a] + ".csv", csv.str(), error)) return false;
   }
   std::ostringstream cl;
   cl << "t_s";
@@ -113,31 +111,31 @@ bool write_traces(const RunResult& run, const std::string& dir, std::string& err
   cl << "\n";
   for (std::size_t k = 0; k < run.times.size(); ++k) {
     cl << fixed(run.times[k], 4);
-    for (double c : run.clearance[k]) cl << "," << num(c);
+    for (double c : run.clearance[k]) cl << "," << json_number(c);
     cl << "\n";
   }
-  if (!write_file(dir + "/clearance.csv", cl.str(), error)) return false;
+  if (!write_text_file(dir + "/clearance.csv", cl.str(), error)) return false;
   std::ostringstream st;
   st << "name,kind,x_m,y_m,r_m\n";
   for (const auto& o : run.statics) {
-    for (const auto& v : o.xyr) st << o.name << "," << o.kind << "," << num(v.x()) << "," << num(v.y()) << "," << num(v.z()) << "\n";
+    for (const auto& v : o.xyr) st << o.name << "," << o.kind << "," << json_number(v.x()) << "," << json_number(v.y()) << "," << json_number(v.z()) << "\n";
   }
-  if (!write_file(dir + "/static.csv", st.str(), error)) return false;
+  if (!write_text_file(dir + "/static.csv", st.str(), error)) return false;
   std::ostringstream hu;
   hu << "t_s,human,x_m,y_m,theta_rad\n";
   for (std::size_t h = 0; h < run.human_names.size(); ++h) {
     for (std::size_t k = 0; k < run.human_placements[h].size(); ++k) {
       const auto& p = run.human_placements[h][k];
-      hu << fixed(run.times[k], 4) << "," << run.human_names[h] << "," << num(p.x()) << "," << num(p.y()) << "," << num(p.z()) << "\n";
+      hu << fixed(run.times[k], 4) << "," << run.human_names[h] << "," << json_number(p.x()) << "," << json_number(p.y()) << "," << json_number(p.z()) << "\n";
     }
   }
-  return write_file(dir + "/humans.csv", hu.str(), error);
+  return write_text_file(dir + "/humans.csv", hu.str(), error);
 }
 
 std::string summary_json(const RunResult& run, const RunResult* off) {
   std::ostringstream j;
-  j << "{\n  \"scenario\": " << json_string(run.scenario) << ",\n  \"rate_hz\": " << num(run.rate_hz) << ",\n  \"duration_s\": "
-    << num(run.duration_s) << ",\n  \"arms\": [";
+  j << "{\n  \"scenario\": " << json_string(run.scenario) << ",\n  \"rate_hz\": " << json_number(run.rate_hz) << ",\n  \"duration_s\": "
+    << json_number(run.duration_s) << ",\n  \"arms\": [";
   for (std::size_t i = 0; i < run.arm_names.size(); ++i) j << (i ? ", " : "") << json_string(run.arm_names[i]);
   j << "],\n" << metrics_json(run, "  ");
   if (off) j << ",\n  \"no_avoidance\": {\n" << metrics_json(*off, "    ") << "\n  }";
@@ -150,7 +148,7 @@ std::string summary_json(const RunResult& run, const RunResult* off) {
 std::string summary_markdown(const RunResult& run, const RunResult* off) {
   std::ostringstream m;
   m << "# " << run.scenario << "\n\n";
-  m << run.arm_names.size() << " arm(s), " << num(run.duration_s) << " s at " << num(run.rate_hz) << " Hz, loopback HAL. "
+  m << run.arm_names.size() << " arm(s), " << json_number(run.duration_s) << " s at " << json_number(run.rate_hz) << " Hz, loopback HAL. "
     << "Clearance is the exact distance between the dense sphere sets (and the static shapes), "
     << "sampled every control cycle, computed independently of the solver's psi.\n\n";
   m << "| metric | " << (run.avoidance ? "CFIK on" : "CFIK off") << (off ? " | CFIK off (same scenario)" : "") << " |\n";
@@ -181,8 +179,8 @@ std::string summary_markdown(const RunResult& run, const RunResult* off) {
 }
 
 bool write_summary(const RunResult& run, const RunResult* off, const std::string& dir, std::string& error) {
-  return write_file(dir + "/summary.json", summary_json(run, off), error) &&
-         write_file(dir + "/summary.md", summary_markdown(run, off), error);
+  return write_text_file(dir + "/summary.json", summary_json(run, off), error) &&
+         write_text_file(dir + "/summary.md", summary_markdown(run, off), error);
 }
 
 }  // namespace cfik::cell

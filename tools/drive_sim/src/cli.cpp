@@ -2,12 +2,9 @@
 #include "cfik_drive_sim/cli.hpp"
 
 #include <algorithm>
-#include <cctype>
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
 #include <set>
 
+#include "cfik_args/parse_number.hpp"
 #include "cfik_bus_config/bus_config.hpp"
 #include "cfik_hal/canopen/units.hpp"
 
@@ -25,17 +22,6 @@ std::vector<std::string> split_commas(const std::string& s) {
     if (comma == std::string::npos) return out;
     start = comma + 1;
   }
-}
-
-// A finite decimal number, the whole string.
-bool parse_finite(const std::string& s, double* v) {
-  if (s.empty() || std::isspace(static_cast<unsigned char>(s[0]))) return false;
-  errno = 0;
-  char* end = nullptr;
-  const double x = std::strtod(s.c_str(), &end);
-  if (end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(x)) return false;
-  *v = x;
-  return true;
 }
 
 bool parse_int32(const std::string& s, std::int32_t* v) {
@@ -130,14 +116,14 @@ bool parse_command_line(const std::vector<std::string>& args, CliConfig* out, st
       interp_us = u;
       have_interp = true;
     } else if (a == "--lag-ms") {
-      if (!parse_finite(v, &lag_ms) || lag_ms < 0.0 || lag_ms > kMaxLagMs) {
+      if (!cfik::args::parse_finite(v, &lag_ms) || lag_ms < 0.0 || lag_ms > kMaxLagMs) {
         return fail(error, bad + ": a number 0.." + std::to_string(static_cast<int>(kMaxLagMs)));
       }
       have_lag = true;
     } else if (a == "--duration-s") {
-      if (!parse_finite(v, &duration_s) || duration_s < 0.0) return fail(error, bad + ": a number >= 0 (0 = no limit)");
+      if (!cfik::args::parse_finite(v, &duration_s) || duration_s < 0.0) return fail(error, bad + ": a number >= 0 (0 = no limit)");
     } else if (a == "--idle-exit-s") {
-      if (!parse_finite(v, &idle_exit_s) || idle_exit_s < 0.0) return fail(error, bad + ": a number >= 0 (0 = never)");
+      if (!cfik::args::parse_finite(v, &idle_exit_s) || idle_exit_s < 0.0) return fail(error, bad + ": a number >= 0 (0 = never)");
     } else if (a == "--seed") {
       if (!parse_decimal(v, &seed)) return fail(error, bad + ": a decimal integer 0..2^64-1");
     } else if (a == "--schedule") {
@@ -175,7 +161,7 @@ bool parse_command_line(const std::vector<std::string>& args, CliConfig* out, st
       p.lag_s = bus->sim_lag_s;
       if (je.max_velocity_rad_s > 0) p.max_velocity_counts_s = je.max_velocity_rad_s * je.config.scaling.counts_per_rad;
       double q = 0.0;
-      if (!rad.empty() && !parse_finite(rad[j], &q)) {
+      if (!rad.empty() && !cfik::args::parse_finite(rad[j], &q)) {
         return fail(error, "bad --initial-rad value " + std::to_string(j + 1) + " '" + rad[j] + "': a finite number (rad)");
       }
       std::int32_t counts = 0;

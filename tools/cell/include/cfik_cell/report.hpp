@@ -22,6 +22,10 @@ std::string summary_markdown(const RunResult& run, const RunResult* off);
 /// Writes summary.json and summary.md into dir.
 bool write_summary(const RunResult& run, const RunResult* off, const std::string& dir, std::string& error);
 
+/// Writes text to path (replacing it). False, with error set ("cannot write PATH" or "writing
+/// PATH failed"), when it cannot be opened or written whole.
+bool write_text_file(const std::string& path, const std::string& text, std::string& error);
+
 /// v as a JSON number with `precision` significant digits; `null` when it is not finite (no
 /// sample, such as the clearance of a scenario without pairs).
 std::string json_number(double v, int precision = 6);
