@@ -3,12 +3,12 @@
 # the cfik_drive_sim process (SocketCAN).
 add_library(cfik_drive_sim_core STATIC src/drive_sim.cpp)
 target_include_directories(cfik_drive_sim_core PUBLIC include)
-target_link_libraries(cfik_drive_sim_core PUBLIC cfik_hal_canopen)
+target_link_libraries(cfik_drive_sim_core PUBLIC cfik_hal_canopen cfik_args)
 cfik_default_warnings(cfik_drive_sim_core)
 
 if(TARGET cfik_bus_config)
   add_library(cfik_drive_sim_cli STATIC src/cli.cpp)
-  target_link_libraries(cfik_drive_sim_cli PUBLIC cfik_drive_sim_core cfik_bus_config cfik_hal_canopen PRIVATE cfik_args)
+  target_link_libraries(cfik_drive_sim_cli PUBLIC cfik_drive_sim_core cfik_bus_config cfik_hal_canopen)
   cfik_default_warnings(cfik_drive_sim_cli)
 endif()
 

@@ -24,6 +24,7 @@
 #include <thread>
 #include <vector>
 
+#include "cfik_args/parse_number.hpp"
 #include "cfik_cell/cell.hpp"
 #include "cfik_cell/free_floor.hpp"
 #include "cfik_cell/report.hpp"
@@ -41,34 +42,60 @@ struct Outcome {
   double min_clearance_m = 0, max_ee_error_m = 0, step_us_median = 0;
 };
 
+// Bounds of the arguments: a 1,000-run sweep of scenario A takes about 3 minutes on two cores,
+// so 10^6 runs is already days; the rate is the scenario loader's range.
+constexpr std::uint64_t kMaxRuns = 1000000;
+constexpr std::uint64_t kMaxThreads = 1024;
+constexpr double kMinRateHz = 1.0, kMaxRateHz = 10000.0;
+
+int usage(const std::string& why) {
+  if (!why.empty()) std::cerr << "cfik_sweep: " << why << "\n";
+  std::cerr << "usage: cfik_sweep SCENARIO.yaml --runs N --seed S --out DIR [--rate HZ] [--threads T] [--report-run R]\n"
+               "  N 1.." << kMaxRuns << ", S 0..2^64-1 (default 1), HZ " << kMinRateHz << ".." << kMaxRateHz
+            << " (default: the scenario's), T 1.." << kMaxThreads << " (default: the cores), R 0..N-1\n";
+  return 2;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string scenario_path, out;
-  long runs = 0;
-  std::uint64_t seed = 1;
+  std::uint64_t runs_arg = 0, seed = 1, threads_arg = 0, report_run_arg = 0;
+  bool report_run_given = false;
   double rate_hz = 0;
-  unsigned threads = std::max(1u, std::thread::hardware_concurrency());
-  long report_run = -1;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    auto value = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
-    if (a == "--runs") runs = std::atol(value().c_str());
-    else if (a == "--seed") seed = std::strtoull(value().c_str(), nullptr, 10);
-    else if (a == "--out") out = value();
-    else if (a == "--rate") rate_hz = std::atof(value().c_str());
-    else if (a == "--threads") threads = static_cast<unsigned>(std::max(1, std::atoi(value().c_str())));
-    else if (a == "--report-run") report_run = std::atol(value().c_str());
-    else if (!a.empty() && a[0] != '-' && scenario_path.empty()) scenario_path = a;
-    else {
-      std::cerr << "usage: cfik_sweep SCENARIO.yaml --runs N --seed S --out DIR [--rate HZ] [--threads T] [--report-run R]\n";
-      return 2;
+    const bool has_value = i + 1 < argc;
+    const std::string v = has_value ? argv[i + 1] : "";
+    bool ok = true;
+    if (a == "--runs") {
+      ok = has_value && cfik::args::parse_count(v, 1, kMaxRuns, &runs_arg);
+    } else if (a == "--seed") {
+      ok = has_value && cfik::args::parse_decimal(v, &seed);
+    } else if (a == "--out") {
+      ok = has_value && !v.empty();
+      out = v;
+    } else if (a == "--rate") {
+      ok = has_value && cfik::args::parse_finite(v, &rate_hz) && rate_hz >= kMinRateHz && rate_hz <= kMaxRateHz;
+    } else if (a == "--threads") {
+      ok = has_value && cfik::args::parse_count(v, 1, kMaxThreads, &threads_arg);
+    } else if (a == "--report-run") {
+      ok = has_value && cfik::args::parse_decimal(v, &report_run_arg);
+      report_run_given = true;
+    } else if (!a.empty() && a[0] != '-' && scenario_path.empty()) {
+      scenario_path = a;
+      continue;
+    } else {
+      return usage("unknown argument '" + a + "'");
     }
+    if (!ok) return usage(has_value ? "bad value '" + v + "' for " + a : a + " needs a value");
+    ++i;
   }
-  if (scenario_path.empty() || out.empty() || runs <= 0) {
-    std::cerr << "usage: cfik_sweep SCENARIO.yaml --runs N --seed S --out DIR [--rate HZ] [--threads T] [--report-run R]\n";
-    return 2;
-  }
+  if (scenario_path.empty() || out.empty() || runs_arg == 0) return usage("SCENARIO, --runs and --out are required");
+  if (report_run_given && report_run_arg >= runs_arg) return usage("--report-run must be below --runs");
+  const long runs = static_cast<long>(runs_arg);
+  const long report_run = report_run_given ? static_cast<long>(report_run_arg) : -1;
+  const unsigned threads = threads_arg != 0 ? static_cast<unsigned>(threads_arg) : std::max(1u, std::thread::hardware_concurrency());
   std::string error;
   const auto base = cfik::cell::load_scenario(scenario_path, error);
   if (!base) {
@@ -103,10 +130,6 @@ int main(int argc, char** argv) {
     }
   }
   if (report_run >= 0) {
-    if (report_run >= runs) {
-      std::cerr << "cfik_sweep: --report-run must be below --runs\n";
-      return 2;
-    }
     // The report's summary.json would replace the sweep's and leave its runs.csv beside traces.
     if (std::filesystem::exists(out + "/runs.csv")) {
       std::cerr << "cfik_sweep: " << out << " holds a sweep's results (runs.csv); give --report-run another --out\n";

@@ -88,6 +88,38 @@ class CliTest(unittest.TestCase):
         self.assertEqual(p.returncode, 2, p.stderr)
         self.assertIn("cannot create", p.stderr)
 
+    def test_sweep_refuses_bad_arguments(self):
+        # Before, atol / atof / strtoull read "-1" seeds modulo 2^64, "5x" runs as 5, a rate of
+        # "nan" or "0" as "the scenario's", and --threads 0 as 1.
+        out = os.path.join(self.dir, "bad")
+        good = {"--runs": "2", "--seed": "1", "--out": out}
+        bad = [
+            ("--runs", "0"), ("--runs", "-1"), ("--runs", "5x"), ("--runs", "1000001"), ("--runs", ""),
+            ("--seed", "-1"), ("--seed", "1.5"), ("--seed", "18446744073709551616"), ("--seed", "010"),
+            ("--rate", "0"), ("--rate", "nan"), ("--rate", "5%"), ("--rate", "10001"), ("--rate", " 50"),
+            ("--threads", "0"), ("--threads", "abc"), ("--threads", "1025"),
+            ("--report-run", "2"), ("--report-run", "-1"), ("--report-run", "1e0"),
+            ("--out", ""),
+        ]
+        for flag, value in bad:
+            args = dict(good)
+            args[flag] = value
+            argv = [self.cfik_sweep, self.scenario]
+            for k, v in args.items():
+                argv += [k, v]
+            p = run(*argv)
+            self.assertEqual(p.returncode, 2, f"{flag} {value!r}: {p.stderr}")
+            self.assertIn("usage: cfik_sweep", p.stderr, f"{flag} {value!r}")
+            self.assertFalse(os.path.exists(out), f"{flag} {value!r} wrote {out}")
+        for argv in ([self.scenario, "--runs", "2", "--out", out, "--seed"], [self.scenario, "--runs", "2", "--out", out, "--frobnicate"]):
+            p = run(self.cfik_sweep, *argv)
+            self.assertEqual(p.returncode, 2, p.stderr)
+            self.assertFalse(os.path.exists(out))
+        # The bounds themselves are accepted.
+        p = run(self.cfik_sweep, self.scenario, "--runs", "1", "--seed", "18446744073709551615", "--rate", "1",
+                "--threads", "1024", "--out", out)
+        self.assertEqual(p.returncode, 0, p.stderr)
+
     def test_report_run_keeps_a_sweeps_results(self):
         out = os.path.join(self.dir, "sweep")
         p = run(self.cfik_sweep, self.scenario, "--runs", "2", "--out", out, "--threads", "1")

@@ -51,19 +51,6 @@ const char* to_string(FaultKind k) {
   return "?";
 }
 
-bool parse_decimal(const std::string& s, std::uint64_t* v) {
-  if (s.empty() || s.size() > 20 || (s.size() > 1 && s[0] == '0')) return false;
-  std::uint64_t x = 0;
-  for (char c : s) {
-    if (c < '0' || c > '9') return false;
-    const std::uint64_t d = static_cast<std::uint64_t>(c - '0');
-    if (x > (UINT64_MAX - d) / 10u) return false;
-    x = x * 10u + d;
-  }
-  *v = x;
-  return true;
-}
-
 bool parse_number(const std::string& s, std::uint64_t* v) {
   if (s.size() > 2 && s[0] == '0' && (s[1] == 'x' || s[1] == 'X')) {
     if (s.size() > 18) return false;  // more than 16 hex digits

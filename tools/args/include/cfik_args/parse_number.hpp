@@ -1,11 +1,12 @@
 // Strict number parsing for the programs' command lines: the whole argument must be the number,
-// so "5%", "abc", "", " 5", "nan" and out-of-range values are refused instead of read as 0 or
-// as a prefix (what atof / atol do). Not real-time code.
+// so "5%", "abc", "", " 5", "nan", "-1" for a count and out-of-range values are refused instead
+// of read as 0, as a prefix or modulo 2^64 (what atof / atol / strtoull do). Not real-time code.
 #pragma once
 
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <string>
 
@@ -18,6 +19,30 @@ inline bool parse_finite(const std::string& s, double* v) {
   char* end = nullptr;
   const double x = std::strtod(s.c_str(), &end);
   if (end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(x)) return false;
+  *v = x;
+  return true;
+}
+
+/// An unsigned decimal integer, the whole of s: digits only (no sign, no space, and no leading
+/// zero, so "010" is refused rather than read as octal or as ten), at most 2^64 - 1; false (v
+/// unchanged) otherwise.
+inline bool parse_decimal(const std::string& s, std::uint64_t* v) {
+  if (s.empty() || s.size() > 20 || (s.size() > 1 && s[0] == '0')) return false;
+  std::uint64_t x = 0;
+  for (char c : s) {
+    if (c < '0' || c > '9') return false;
+    const std::uint64_t d = static_cast<std::uint64_t>(c - '0');
+    if (x > (UINT64_MAX - d) / 10u) return false;
+    x = x * 10u + d;
+  }
+  *v = x;
+  return true;
+}
+
+/// parse_decimal within [lo, hi]; false (v unchanged) otherwise.
+inline bool parse_count(const std::string& s, std::uint64_t lo, std::uint64_t hi, std::uint64_t* v) {
+  std::uint64_t x = 0;
+  if (!parse_decimal(s, &x) || x < lo || x > hi) return false;
   *v = x;
   return true;
 }

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "cfik_args/parse_number.hpp"
 #include "cfik_hal/can_transport.hpp"
 #include "cfik_hal/canopen/cia402.hpp"
 #include "cfik_hal/canopen/nmt.hpp"
@@ -66,10 +67,10 @@ struct FaultEvent {
 /// ignores it). Returns false with a message on error.
 bool validate_fault(const FaultEvent& e, std::string* error);
 
-/// Strict unsigned numbers: decimal digits only (no sign, no space, no leading zero: "010" is
-/// refused rather than read as octal or as ten); parse_number also takes explicit hex "0x1F".
-/// False on anything else or on overflow of 64 bits.
-bool parse_decimal(const std::string& s, std::uint64_t* v);
+/// Strict unsigned numbers: cfik::args::parse_decimal (decimal digits only, no sign, no space, no
+/// leading zero: "010" is refused rather than read as octal or as ten), and parse_number, which
+/// also takes explicit hex "0x1F". False on anything else or on overflow of 64 bits.
+using cfik::args::parse_decimal;
 bool parse_number(const std::string& s, std::uint64_t* v);
 
 /// Parses "SYNC NODE KIND on|off [ARG]" (or the compact CLI form "NODE:KIND[:ARG]@SYNC", and
