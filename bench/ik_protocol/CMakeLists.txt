@@ -3,7 +3,7 @@
 find_package(orocos_kdl REQUIRED)
 
 add_executable(cfik_ik_protocol main.cpp)
-target_link_libraries(cfik_ik_protocol PRIVATE cfik_firmware ${orocos_kdl_LIBRARIES})
+target_link_libraries(cfik_ik_protocol PRIVATE cfik_firmware cfik_args ${orocos_kdl_LIBRARIES})
 target_include_directories(cfik_ik_protocol PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 cfik_default_warnings(cfik_ik_protocol)
 set_target_properties(cfik_ik_protocol PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bench")

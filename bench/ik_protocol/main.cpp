@@ -9,8 +9,12 @@
 // verdict), within the 5 ms timeout (steady_clock). Times are wall clock per query, failures
 // included at their measured time. Seeds: mid (middle of the limits) and near (truth + U(+-0.1)
 // per joint, clamped into the limits).
+// Bounds: N 1..1000000 (already hours with the KDL peers' 5 ms timeouts); --solvers and --robots
+// are comma-separated lists of the names above, each name known. Exit status 2 for a bad
+// argument (with the reason and, for a list, the valid names).
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -18,6 +22,7 @@
 #include <vector>
 
 #include "cases.hpp"
+#include "cfik_args/parse_number.hpp"
 #include "cfik_peer.hpp"
 #include "kdl_peers.hpp"
 
@@ -27,6 +32,9 @@ namespace {
 constexpr double kTolerance = 1e-5;
 constexpr auto kTimeout = std::chrono::microseconds(5000);
 constexpr int kWarmup = 50;
+constexpr std::uint64_t kMaxN = 1000000;
+constexpr const char* kSolverNames[] = {"cfik", "kdl_nr_jl", "kdl_lma"};
+constexpr const char* kRobotNames[] = {Iiwa7::kLabel, BaxterRight::kLabel};
 
 struct Options {
   int n = 10000;
@@ -166,28 +174,59 @@ void run_robot(const Options& opt, std::vector<Row>& rows) {
   }
 }
 
+[[noreturn]] void usage(const std::string& why, int status = 2) {
+  if (!why.empty()) std::fprintf(stderr, "cfik_ik_protocol: %s\n", why.c_str());
+  std::fprintf(stderr,
+               "usage: cfik_ik_protocol [--n N] [--csv] [--solvers cfik,kdl_nr_jl,kdl_lma] "
+               "[--robots iiwa7,baxter_right]\n"
+               "  N 1..%llu (default 10000); the lists: one or more of the names shown, comma-separated\n",
+               static_cast<unsigned long long>(kMaxN));
+  std::exit(status);
+}
+
+/// Every comma-separated item of `list` is one of `names`: empty when so, else the reason.
+template <std::size_t K>
+std::string check_list(const std::string& option, const std::string& list, const char* const (&names)[K]) {
+  std::string valid;
+  for (const char* n : names) valid += (valid.empty() ? "" : ", ") + std::string(n);
+  std::size_t pos = 0;
+  while (pos <= list.size()) {
+    const std::size_t end = std::min(list.find(',', pos), list.size());
+    const std::string item = list.substr(pos, end - pos);
+    bool known = false;
+    for (const char* n : names) known = known || item == n;
+    if (!known) return "unknown name '" + item + "' in " + option + " '" + list + "' (valid: " + valid + ")";
+    pos = end + 1;
+  }
+  return {};
+}
+
 Options parse(int argc, char** argv) {
   Options o;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--csv") {
       o.csv = true;
-    } else if (a == "--n" && i + 1 < argc) {
-      o.n = std::atoi(argv[++i]);
-    } else if (a == "--solvers" && i + 1 < argc) {
-      o.solvers = argv[++i];
-    } else if (a == "--robots" && i + 1 < argc) {
-      o.robots = argv[++i];
-    } else {
-      std::fprintf(stderr,
-                   "usage: cfik_ik_protocol [--n N] [--csv] [--solvers cfik,kdl_nr_jl,kdl_lma] "
-                   "[--robots iiwa7,baxter_right]\n");
-      std::exit(a == "--help" || a == "-h" ? 0 : 2);
+      continue;
     }
-  }
-  if (o.n < 1) {
-    std::fprintf(stderr, "cfik_ik_protocol: --n must be >= 1\n");
-    std::exit(2);
+    if (a == "--help" || a == "-h") usage("", 0);
+    if (a != "--n" && a != "--solvers" && a != "--robots") usage("unknown argument '" + a + "'");
+    if (i + 1 >= argc) usage(a + " needs a value");
+    const std::string v = argv[i + 1];
+    if (a == "--n") {
+      std::uint64_t n = 0;
+      if (!cfik::args::parse_count(v, 1, kMaxN, &n)) usage("bad value '" + v + "' for --n");
+      o.n = static_cast<int>(n);
+    } else if (a == "--solvers") {
+      const std::string why = check_list(a, v, kSolverNames);
+      if (!why.empty()) usage(why);
+      o.solvers = v;
+    } else if (a == "--robots") {
+      const std::string why = check_list(a, v, kRobotNames);
+      if (!why.empty()) usage(why);
+      o.robots = v;
+    }
+    ++i;
   }
   return o;
 }

@@ -18,6 +18,11 @@
 // This measures the host as configured: for figures that hold on a real target run it on an
 // isolated core under SCHED_FIFO (docs/timing.md): taskset -c 3 chrt -f 80 cfik_loop_jitter
 // --mlockall. The scheduling policy in effect is printed.
+//
+// Bounds: --rate 1..100000 Hz; --seconds any finite value > 0 that makes 1 to 10^7 cycles,
+// round(seconds x rate) (10^7 cycles, 2.8 h at 1 kHz, keep the two per-cycle arrays sized before
+// the run at 120 MB). Exit status 0 after the run, 1 when the loopback bus refuses the
+// configuration, 2 for a bad argument (with the reason).
 #include <sched.h>
 #include <sys/mman.h>
 
@@ -25,13 +30,14 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include "cfik/control/control_loop.hpp"
 #include "cfik/model/iiwa7.hpp"
 #include "cfik/scene.hpp"
+#include "cfik_args/parse_number.hpp"
 #include "cfik_hal/clock.hpp"
 #include "cfik_hal/loopback/loopback_bus.hpp"
 #include "cfik_hal/posix/monotonic_clock.hpp"
@@ -150,8 +156,16 @@ const char* policy_name(int p) {
   return "other";
 }
 
-int usage() {
-  std::fprintf(stderr, "usage: cfik_loop_jitter [--seconds N] [--rate HZ] [--mlockall] [--warm-start off|always|after_miss]\n");
+constexpr double kMinRateHz = 1.0, kMaxRateHz = 1e5;
+// The lateness and step_us arrays hold one entry (8 + 4 bytes) per cycle, allocated before the run.
+constexpr double kMaxCycles = 1e7;
+
+int usage(const std::string& why) {
+  if (!why.empty()) std::fprintf(stderr, "cfik_loop_jitter: %s\n", why.c_str());
+  std::fprintf(stderr,
+               "usage: cfik_loop_jitter [--seconds N] [--rate HZ] [--mlockall] [--warm-start off|always|after_miss]\n"
+               "  HZ %g..%g (default 1000); N > 0 (default 10) with 1..%.0f cycles, round(N x HZ)\n",
+               kMinRateHz, kMaxRateHz, kMaxCycles);
   return 2;
 }
 
@@ -162,25 +176,38 @@ int main(int argc, char** argv) {
   bool lock = false;
   cfik::ControlLoopConfig<double> cfg;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--seconds") && i + 1 < argc) {
-      seconds = std::atof(argv[++i]);
-    } else if (!std::strcmp(argv[i], "--rate") && i + 1 < argc) {
-      rate_hz = std::atof(argv[++i]);
-    } else if (!std::strcmp(argv[i], "--mlockall")) {
+    const std::string a = argv[i];
+    if (a == "--mlockall") {
       lock = true;
-    } else if (!std::strcmp(argv[i], "--warm-start") && i + 1 < argc) {
-      const char* w = argv[++i];
-      if (!std::strcmp(w, "off")) cfg.solver.track_warm_start = cfik::WarmStart::off;
-      else if (!std::strcmp(w, "always")) cfg.solver.track_warm_start = cfik::WarmStart::always;
-      else if (!std::strcmp(w, "after_miss")) cfg.solver.track_warm_start = cfik::WarmStart::after_miss;
-      else return usage();
-    } else {
-      return usage();
+      continue;
     }
+    const bool has_value = i + 1 < argc;
+    const std::string v = has_value ? argv[i + 1] : "";
+    bool ok = has_value;
+    if (a == "--seconds") {
+      ok = ok && cfik::args::parse_finite(v, &seconds) && seconds > 0.0;
+    } else if (a == "--rate") {
+      ok = ok && cfik::args::parse_finite(v, &rate_hz) && rate_hz >= kMinRateHz && rate_hz <= kMaxRateHz;
+    } else if (a == "--warm-start") {
+      if (v == "off") cfg.solver.track_warm_start = cfik::WarmStart::off;
+      else if (v == "always") cfg.solver.track_warm_start = cfik::WarmStart::always;
+      else if (v == "after_miss") cfg.solver.track_warm_start = cfik::WarmStart::after_miss;
+      else ok = false;
+    } else {
+      return usage("unknown argument '" + a + "'");
+    }
+    if (!ok) return usage(has_value ? "bad value '" + v + "' for " + a : a + " needs a value");
+    ++i;
   }
-  if (!(seconds > 0.0) || !(rate_hz >= 1.0) || rate_hz > 1e5) return usage();
+  // round(seconds x rate) cycles (an overflow to inf is too many as well).
+  const double cycles = std::round(seconds * rate_hz);
+  if (!(cycles >= 1.0 && cycles <= kMaxCycles)) {
+    char why[160];
+    std::snprintf(why, sizeof why, "--seconds %g at %g Hz is %g cycles, not 1..%.0f", seconds, rate_hz, cycles, kMaxCycles);
+    return usage(why);
+  }
   const auto period_us = static_cast<std::uint32_t>(std::lround(1e6 / rate_hz));
-  const auto n_cycles = static_cast<std::uint64_t>(std::llround(seconds * rate_hz));
+  const auto n_cycles = static_cast<std::uint64_t>(cycles);
 
   // Everything the run touches exists before it starts.
   LatenessRecorder clock(static_cast<std::size_t>(n_cycles));

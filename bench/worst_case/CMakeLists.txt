@@ -13,7 +13,7 @@ set(_cfik_wc_includes
     "${CMAKE_CURRENT_SOURCE_DIR}/../track")
 
 add_executable(cfik_worst_case worst_case_main.cpp)
-target_link_libraries(cfik_worst_case PRIVATE cfik_firmware)
+target_link_libraries(cfik_worst_case PRIVATE cfik_firmware cfik_args)
 target_include_directories(cfik_worst_case PRIVATE ${_cfik_wc_includes})
 cfik_default_warnings(cfik_worst_case)
 set_target_properties(cfik_worst_case PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bench")
@@ -37,7 +37,7 @@ endif()
 # run again on its own (scenario_report.py counts them under callgrind). Needs the cell (tools).
 if(TARGET cfik_cell)
   add_executable(cfik_scenario_track scenario_track_main.cpp)
-  target_link_libraries(cfik_scenario_track PRIVATE cfik_cell)
+  target_link_libraries(cfik_scenario_track PRIVATE cfik_cell cfik_args)
   cfik_default_warnings(cfik_scenario_track)
   set_target_properties(cfik_scenario_track PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bench")
 endif()

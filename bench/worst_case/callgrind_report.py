@@ -19,7 +19,10 @@ values (a measured value, no interpolation; for n < 100 it is the max).
 Exit status: 0 when cfik_worst_case exited 0; 1 when it did not (a contract violation, a crash,
 killed by a signal): the tables of the calls it made before it stopped are still printed, and
 stderr says they are of a partial corpus; 1 also for a labelled dump without an instruction
-count (no `summary:` or `totals:` line) and when there are no labelled dumps at all.
+count (no `summary:` or `totals:` line), when there are no labelled dumps at all, and when
+calls.csv does not show the contract held for every dump: a row whose `contract` is not `ok`, a
+dump without a row, or no calls.csv (so --parse-only, which cannot see the exit status, fails
+for a run that broke the contract too).
 
 Instruction counts (Ir) are deterministic for a given binary: they do not depend on the load of
 the machine, unlike wall-clock times. They are not times: cache misses, branch mispredictions
@@ -156,6 +159,25 @@ def load_calls(out_dir):
         return {row["label"]: row for row in csv.DictReader(f)}
 
 
+def contract_problems(calls, labels, out_dir):
+    """What calls.csv (load_calls) says against the contract of the dumped calls `labels`: a list
+    of messages, empty when every row's `contract` is `ok` and every dump has a row."""
+    if not calls:
+        return ["no calls.csv rows in {}: the contract of the {} dumped calls is not known".format(
+            out_dir, len(labels))]
+    problems = []
+    broken = sorted((label, row.get("contract") or "no contract column") for label, row in calls.items()
+                    if row.get("contract") != "ok")
+    if broken:
+        problems.append("{} of the {} calls in calls.csv broke the contract (first: {}: {})".format(
+            len(broken), len(calls), broken[0][0], broken[0][1]))
+    without_row = sorted(set(labels) - set(calls))
+    if without_row:
+        problems.append("{} dumps have no row in calls.csv, their contract is not known (first: {})".format(
+            len(without_row), without_row[0]))
+    return problems
+
+
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
     root = os.path.dirname(os.path.dirname(here))
@@ -192,6 +214,7 @@ def main():
     if not rows:
         sys.exit("callgrind_report: no labelled dumps in " + a.out + ("\n" + failed if failed else ""))
     calls = load_calls(a.out)
+    problems = contract_problems(calls, ["/".join(r[:3]) for r in rows], a.out)
 
     tables = {}  # (arm, entry, group) -> [(ir, case)]
     for arm, entry, case, ir in rows:
@@ -246,11 +269,12 @@ def main():
                 it = " {} it".format(info["iterations"]) if info else ""
                 items.append("`{}` {}{}".format(case, fmt_int(ir), it))
             print("- {}/{}/{}: {}".format(k[0], k[1], k[2], "; ".join(items)))
+    for p in problems:
+        print("callgrind_report: " + p, file=sys.stderr)
     if failed:
         print(failed + "; the tables above are of the {} calls it made before it stopped, not of the "
               "whole corpus".format(len(rows)), file=sys.stderr)
-        return 1
-    return 0
+    return 1 if failed or problems else 0
 
 
 if __name__ == "__main__":

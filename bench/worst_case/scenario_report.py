@@ -22,11 +22,12 @@ ceil(0.99 n)-th smallest of the n values (no interpolation; for n < 100 it is th
 A scenario without CFIK track calls (no CFIK arm: cfik_scenario_track exited 0 and wrote a
 calls.csv without rows and no dump) is listed as such ("No CFIK track calls counted") and the
 other scenarios are reported. Exit status 1 for a real failure only: cfik_scenario_track
-exiting non-zero (a call not reproduced, a bad scenario, a crash), a call whose `reproduced` is
-not 1, a dump without an instruction count, calls in calls.csv without dumps, or, with
---parse-only, a scenario folder without calls.csv (never measured); the tables of what was
-measured are printed all the same. 0 otherwise, also when some or all scenarios have no CFIK
-calls.
+exiting non-zero (a call not reproduced, a bad scenario, a crash), a row of calls.csv whose
+`reproduced` is not 1 (every row, with a dump or not), a dump without an instruction count,
+calls in calls.csv without dumps, dumps without a row in calls.csv (their `reproduced` is
+unknown), or, with --parse-only, a scenario folder without calls.csv (never measured); the
+tables of what was measured are printed all the same. 0 otherwise, also when some or all
+scenarios have no CFIK calls.
 
 Standard library only; works with any python3 >= 3.6.
 
@@ -71,8 +72,9 @@ def read_calls(out_dir):
 
 
 def load(out_dir):
-    """[(scenario, arm, cycle, ir, csv row)] of one scenario's dumps (callgrind_report.DumpError
-    for a dump without an instruction count)."""
+    """[(scenario, arm, cycle, ir, csv row, label)] of one scenario's dumps (the row {} when
+    calls.csv has none for the label; callgrind_report.DumpError for a dump without an
+    instruction count)."""
     calls = read_calls(out_dir) or {}
     rows = []
     for dump in sorted(glob.glob(os.path.join(out_dir, "cg.out.*")), key=cg.dump_number):
@@ -83,8 +85,36 @@ def load(out_dir):
         parts = label.split("/")
         if len(parts) != 3:
             continue
-        rows.append((parts[0], parts[1], int(parts[2]), ir, calls.get(label, {})))
+        rows.append((parts[0], parts[1], int(parts[2]), ir, calls.get(label, {}), label))
     return rows
+
+
+def check_calls(name, out_dir, rows):
+    """calls.csv against the dumps `rows` (load) of one scenario: every row reproduced, every row
+    with a dump, every dump with a row. Prints what is wrong; True when nothing is."""
+    calls = read_calls(out_dir)
+    ok = True
+    if calls is None:
+        print("scenario_report: {}: {} dumps but no calls.csv in {}: not known to be reproduced".format(
+            name, len(rows), out_dir), file=sys.stderr)
+        return False
+    dumped = {r[5] for r in rows}
+    without_dump = sorted(set(calls) - dumped)
+    if without_dump:
+        print("scenario_report: {}: {} of the {} calls in calls.csv have no dump (first: {})".format(
+            name, len(without_dump), len(calls), without_dump[0]), file=sys.stderr)
+        ok = False
+    without_row = sorted(dumped - set(calls))
+    if without_row:
+        print("scenario_report: {}: {} dumps have no row in calls.csv, not known to be reproduced "
+              "(first: {})".format(name, len(without_row), without_row[0]), file=sys.stderr)
+        ok = False
+    not_reproduced = sorted(label for label, row in calls.items() if row.get("reproduced") != "1")
+    if not_reproduced:
+        print("scenario_report: {} calls of {} did not reproduce the loop's call (first: {})".format(
+            len(not_reproduced), name, not_reproduced[0]), file=sys.stderr)
+        ok = False
+    return ok
 
 
 CLASSES = ("0-2", "3-8", "9-16")
@@ -173,10 +203,7 @@ def main():
                 print("scenario_report: {}: no CFIK track calls".format(name), file=sys.stderr)
                 no_calls.append(name)
             continue
-        not_reproduced = sum(1 for r in rows if r[4] and r[4].get("reproduced") != "1")
-        if not_reproduced:
-            print("scenario_report: {} calls of {} did not reproduce the loop's call".format(not_reproduced, name),
-                  file=sys.stderr)
+        if not check_calls(name, out_dir, rows):
             failed = True
         all_rows += rows
     rate = {r[4].get("rate_hz") for r in all_rows if r[4]}

@@ -13,24 +13,37 @@
 // valgrind and reads them). The re-run is on a second solver with the loop's parameters and the
 // cycle's inputs; the CSV's `reproduced` column says that it gave the loop's status, iterations
 // and command bit for bit.
-// Exit status: 0 ok, 1 some re-run did not reproduce the loop's call, 2 bad arguments or
-// scenario file.
+// Bounds: the scenario loader's (tools/cell/src/scenario_loader.cpp): --rate 1..10000 (rate_hz),
+// --track-iterations 1..1000, --fallback-iterations 0..1000 (solver.track_iterations /
+// track_fallback_iterations).
+// Exit status: 0 ok, 1 some re-run did not reproduce the loop's call, 2 bad arguments (with the
+// reason), scenario file or a CSV file that cannot be written.
+#include <cstdint>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <map>
 #include <string>
 
 #include "callgrind_region.hpp"
+#include "cfik_args/parse_number.hpp"
 #include "cfik_cell/cell.hpp"
 #include "cfik_cell/scenario.hpp"
 
 namespace {
 
-int usage() {
+// The scenario loader's ranges of rate_hz, solver.track_iterations and track_fallback_iterations.
+constexpr double kMinRateHz = 1.0, kMaxRateHz = 10000.0;
+constexpr std::uint64_t kMaxTrackIterations = 1000;
+constexpr std::uint64_t kMaxFallbackIterations = 1000;
+
+int usage(const std::string& why) {
+  if (!why.empty()) std::fprintf(stderr, "cfik_scenario_track: %s\n", why.c_str());
   std::fprintf(stderr,
                "usage: cfik_scenario_track SCENARIO.yaml [--rate HZ] [--track-iterations N] "
-               "[--fallback-iterations M] [--callgrind] [--csv FILE]\n");
+               "[--fallback-iterations M] [--callgrind] [--csv FILE]\n"
+               "  HZ %g..%g, N 1..%llu, M 0..%llu (default: the scenario's)\n",
+               kMinRateHz, kMaxRateHz, static_cast<unsigned long long>(kMaxTrackIterations),
+               static_cast<unsigned long long>(kMaxFallbackIterations));
   return 2;
 }
 
@@ -44,28 +57,38 @@ int main(int argc, char** argv) {
   int track_iterations = 0;
   int fallback_iterations = -1;
   for (int i = 1; i < argc; ++i) {
-    const char* a = argv[i];
-    const bool has_value = i + 1 < argc;
-    if (!std::strcmp(a, "--callgrind")) {
+    const std::string a = argv[i];
+    if (a == "--callgrind") {
       callgrind = true;
-    } else if (!std::strcmp(a, "--csv") && has_value) {
-      csv_path = argv[++i];
-    } else if (!std::strcmp(a, "--rate") && has_value) {
-      rate_hz = std::atof(argv[++i]);
-      if (!(rate_hz > 0.0)) return usage();
-    } else if (!std::strcmp(a, "--track-iterations") && has_value) {
-      track_iterations = std::atoi(argv[++i]);
-      if (track_iterations < 1) return usage();
-    } else if (!std::strcmp(a, "--fallback-iterations") && has_value) {
-      fallback_iterations = std::atoi(argv[++i]);
-      if (fallback_iterations < 0) return usage();
-    } else if (a[0] != '-' && !path) {
-      path = a;
-    } else {
-      return usage();
+      continue;
     }
+    if (!a.empty() && a[0] != '-') {
+      if (path) return usage("a second SCENARIO '" + a + "'");
+      path = argv[i];
+      continue;
+    }
+    const bool has_value = i + 1 < argc;
+    const std::string v = has_value ? argv[i + 1] : "";
+    std::uint64_t n = 0;
+    bool ok = has_value;
+    if (a == "--csv") {
+      ok = ok && !v.empty();
+      csv_path = argv[i + 1];
+    } else if (a == "--rate") {
+      ok = ok && cfik::args::parse_finite(v, &rate_hz) && rate_hz >= kMinRateHz && rate_hz <= kMaxRateHz;
+    } else if (a == "--track-iterations") {
+      ok = ok && cfik::args::parse_count(v, 1, kMaxTrackIterations, &n);
+      track_iterations = static_cast<int>(n);
+    } else if (a == "--fallback-iterations") {
+      ok = ok && cfik::args::parse_count(v, 0, kMaxFallbackIterations, &n);
+      fallback_iterations = static_cast<int>(n);
+    } else {
+      return usage("unknown argument '" + a + "'");
+    }
+    if (!ok) return usage(has_value ? "bad value '" + v + "' for " + a : a + " needs a value");
+    ++i;
   }
-  if (!path) return usage();
+  if (!path) return usage("SCENARIO is required");
   if (callgrind && !cfik::bench::kHaveCallgrind) {
     std::fprintf(stderr, "cfik_scenario_track: built without valgrind/callgrind.h; --callgrind dumps nothing\n");
   }

@@ -13,8 +13,9 @@ For each budget N (SolverParams::track_iterations, default 8; a call runs at mos
    max / median and the share of calls that spend the whole budget (2 N iterations);
 3. outcome (unless --runs 0): runs cfik_sweep on the three paper scenarios with
    `track_iterations: N` added to their `solver:` overrides (copies in --out; the originals are
-   not touched) and prints runs with a collision, minimum clearance, hold cycles and the
-   end-effector error of each sweep.
+   not touched) and prints runs with a collision, limit violations (joint position or speed;
+   cfik_sweep exits 1 for either), minimum clearance, hold cycles and the end-effector error of
+   each sweep.
 
 Instruction counts are deterministic for a given binary; the sweeps are deterministic for a
 given seed. Standard library only; works with any python3 >= 3.6.
@@ -94,8 +95,8 @@ def main():
     ap.add_argument("--no-scenario-steps", dest="scenario_steps", action="store_false",
                     help="leave out the callgrind counts of the scenarios' own steps")
     a = ap.parse_args()
-    if any(n < 1 for n in a.budgets) or a.runs < 0:
-        sys.exit("track_budget: budgets must be >= 1 and runs >= 0")
+    if any(n < 1 or n > 1000 for n in a.budgets) or a.runs < 0:
+        sys.exit("track_budget: budgets must be 1..1000 (the scenario loader's range) and runs >= 0")
     exe = os.path.join(a.build, "bench", "cfik_worst_case")
     sweep = os.path.join(a.build, "tools", "cfik_sweep")
     for f in [exe] + ([sweep] if a.runs else []):
@@ -146,9 +147,9 @@ def main():
         return
 
     print("\nSweeps of the paper scenarios (cfik_sweep --runs {} --seed {}, scenario rate).\n".format(a.runs, a.seed))
-    print("| track_iterations | scenario | runs with a collision | min clearance (m) | hold cycles (all runs) | "
-          "worst EE error per run, p50 / max (m) |")
-    print("|---:|---|---:|---:|---:|---|")
+    print("| track_iterations | scenario | runs with a collision | limit violations (all runs) | min clearance (m) | "
+          "hold cycles (all runs) | worst EE error per run, p50 / max (m) |")
+    print("|---:|---|---:|---:|---:|---:|---|")
     for n in a.budgets:
         for name in SCENARIOS:
             src = os.path.join(root, "tools", "scenarios", name + ".yaml")
@@ -158,7 +159,7 @@ def main():
             with open(yaml_path, "w") as f:
                 f.write(text)
             d = os.path.join(a.out, "sweep_%s_t%d" % (name, n))
-            # Exit status 1 means a run collided: that is a result here, not an error.
+            # Exit status 1 means a run collided or violated a limit: a result here, not an error.
             rc = subprocess.call([sweep, yaml_path, "--runs", str(a.runs), "--seed", str(a.seed), "--out", d],
                                  stdout=subprocess.DEVNULL)
             summary = os.path.join(d, "summary.json")
@@ -167,8 +168,9 @@ def main():
             with open(summary) as f:
                 s = json.load(f)
             e = s["max_ee_error_m"]
-            print("| {} | {} | {} / {} | {:.4f} | {} | {:.3f} / {:.3f} |".format(
-                n, name, s["runs_with_collision"], s["runs"], s["min_clearance_m"], s["holds"], e["p50"], e["max"]))
+            print("| {} | {} | {} / {} | {} | {:.4f} | {} | {:.3f} / {:.3f} |".format(
+                n, name, s["runs_with_collision"], s["runs"], s["limit_violations"], s["min_clearance_m"], s["holds"],
+                e["p50"], e["max"]))
             sys.stdout.flush()
 
 

@@ -15,14 +15,20 @@
 // and reads them), so the corpus building, the scene updates and the CSV output are never
 // counted. host_ns is one steady_clock reading around the call: informative only
 // (cfik_bench_worst_case is the host timing), meaningless under valgrind.
-// Exit status 1 when any call breaks the contract (the row's `contract` column says how).
+// Bounds: --track-iterations 1..1000 and --fallback-iterations 0..1000 (the scenario loader's
+// ranges of solver.track_iterations / track_fallback_iterations), --track-steps 0..10000 and
+// --solves 0..10000 (the case names normal_walk_NNNN / normal_random_NNNN have four digits).
+// Exit status 1 when any call breaks the contract (the row's `contract` column says how); 2 for
+// a bad argument (with the reason), a --filter that selects no call, or a CSV file that cannot
+// be written.
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <string>
 
 #include "callgrind_region.hpp"
+#include "cfik_args/parse_number.hpp"
 #include "corpus.hpp"
 
 namespace {
@@ -41,11 +47,21 @@ struct Options {
   CorpusSize size{};
 };
 
-int usage() {
+// The bounds of the arguments (see the top of the file).
+constexpr std::uint64_t kMaxTrackIterations = 1000;     // the loader's solver.track_iterations range 1..1000
+constexpr std::uint64_t kMaxFallbackIterations = 1000;  // and solver.track_fallback_iterations 0..1000
+constexpr std::uint64_t kMaxCorpusSteps = 10000;        // --track-steps, --solves: four-digit case names
+
+int usage(const std::string& why) {
+  if (!why.empty()) std::fprintf(stderr, "cfik_worst_case: %s\n", why.c_str());
   std::fprintf(stderr,
                "usage: cfik_worst_case [--callgrind] [--csv FILE] [--arm iiwa7|baxter_right] "
                "[--track-steps N] [--solves N] [--filter SUBSTRING] [--track-iterations N] "
-               "[--fallback-iterations M]\n");
+               "[--fallback-iterations M]\n"
+               "  --track-steps, --solves 0..%llu (default 500, 200); --track-iterations 1..%llu, "
+               "--fallback-iterations 0..%llu (default: the corpus's own, 8 and 8)\n",
+               static_cast<unsigned long long>(kMaxCorpusSteps), static_cast<unsigned long long>(kMaxTrackIterations),
+               static_cast<unsigned long long>(kMaxFallbackIterations));
   return 2;
 }
 
@@ -101,32 +117,41 @@ int run_arm(const Options& opt, std::FILE* csv, int& calls) {
 int main(int argc, char** argv) {
   Options opt;
   for (int i = 1; i < argc; ++i) {
-    const char* a = argv[i];
-    const bool has_value = i + 1 < argc;
-    if (!std::strcmp(a, "--callgrind")) {
+    const std::string a = argv[i];
+    if (a == "--callgrind") {
       opt.callgrind = true;
-    } else if (!std::strcmp(a, "--csv") && has_value) {
-      opt.csv = argv[++i];
-    } else if (!std::strcmp(a, "--arm") && has_value) {
-      opt.arm = argv[++i];
-    } else if (!std::strcmp(a, "--filter") && has_value) {
-      opt.filter = argv[++i];
-    } else if (!std::strcmp(a, "--track-steps") && has_value) {
-      opt.size.track_steps = std::atoi(argv[++i]);
-    } else if (!std::strcmp(a, "--track-iterations") && has_value) {
-      opt.track_iterations = std::atoi(argv[++i]);
-      if (opt.track_iterations < 1) return usage();
-    } else if (!std::strcmp(a, "--fallback-iterations") && has_value) {
-      opt.fallback_iterations = std::atoi(argv[++i]);
-      if (opt.fallback_iterations < 0) return usage();
-    } else if (!std::strcmp(a, "--solves") && has_value) {
-      opt.size.solves = std::atoi(argv[++i]);
-    } else {
-      return usage();
+      continue;
     }
+    const bool has_value = i + 1 < argc;
+    const std::string v = has_value ? argv[i + 1] : "";
+    std::uint64_t n = 0;
+    bool ok = has_value;
+    if (a == "--csv") {
+      ok = ok && !v.empty();
+      opt.csv = argv[i + 1];
+    } else if (a == "--arm") {
+      ok = ok && (v == Iiwa7::kLabel || v == BaxterRight::kLabel);
+      opt.arm = argv[i + 1];
+    } else if (a == "--filter") {
+      opt.filter = argv[i + 1];
+    } else if (a == "--track-steps") {
+      ok = ok && cfik::args::parse_count(v, 0, kMaxCorpusSteps, &n);
+      opt.size.track_steps = static_cast<int>(n);
+    } else if (a == "--solves") {
+      ok = ok && cfik::args::parse_count(v, 0, kMaxCorpusSteps, &n);
+      opt.size.solves = static_cast<int>(n);
+    } else if (a == "--track-iterations") {
+      ok = ok && cfik::args::parse_count(v, 1, kMaxTrackIterations, &n);
+      opt.track_iterations = static_cast<int>(n);
+    } else if (a == "--fallback-iterations") {
+      ok = ok && cfik::args::parse_count(v, 0, kMaxFallbackIterations, &n);
+      opt.fallback_iterations = static_cast<int>(n);
+    } else {
+      return usage("unknown argument '" + a + "'");
+    }
+    if (!ok) return usage(has_value ? "bad value '" + v + "' for " + a : a + " needs a value");
+    ++i;
   }
-  if (opt.size.track_steps < 0 || opt.size.solves < 0) return usage();
-  if (opt.arm && std::strcmp(opt.arm, Iiwa7::kLabel) && std::strcmp(opt.arm, BaxterRight::kLabel)) return usage();
   if (opt.callgrind && !cfik::bench::kHaveCallgrind) {
     std::fprintf(stderr, "cfik_worst_case: built without valgrind/callgrind.h; --callgrind dumps nothing\n");
   }
@@ -146,5 +171,10 @@ int main(int argc, char** argv) {
   if (!opt.arm || !std::strcmp(opt.arm, BaxterRight::kLabel)) violations += run_arm<BaxterRight>(opt, csv, calls);
   if (csv && csv != stdout) std::fclose(csv);
   std::fprintf(stderr, "cfik_worst_case: %d calls, %d contract violations\n", calls, violations);
+  if (calls == 0) {  // only a --filter can leave out every call
+    std::fprintf(stderr, "cfik_worst_case: --filter '%s' selects no call (labels are <arm>/<entry point>/<case>)\n",
+                 opt.filter ? opt.filter : "");
+    return 2;
+  }
   return violations ? 1 : 0;
 }
