@@ -17,4 +17,10 @@ if(_cfik_fw_sources AND CFIK_FIRMWARE_CHECK)
   target_include_directories(cfik_firmware_check PRIVATE "${PROJECT_SOURCE_DIR}/hal/include")
   target_compile_options(cfik_firmware_check PRIVATE -fno-exceptions -fno-rtti)
   cfik_strict_warnings(cfik_firmware_check)
+  # Bare metal: the heap/exception symbol check on this archive too (every member: solve(),
+  # float and the ControlLoop, which the step image does not link; CfikBaremetal.cmake).
+  if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+    include(CfikBaremetal)
+    cfik_baremetal_check_no_heap(cfik_firmware_check)
+  endif()
 endif()

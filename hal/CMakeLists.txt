@@ -2,7 +2,7 @@
 #   cfik_hal             (INTERFACE) the OS-free interfaces: JointBus, CanFrame, CanTransport
 #   cfik_hal_loopback    simulated joint bus (commands become states after one cycle)
 #   cfik_hal_canopen     CiA 301 / CiA 402 as pure functions over integers
-#   cfik_hal_memory_bus  in-process CAN transport for unit tests
+#   cfik_hal_memory_bus  in-process CAN transport for unit tests (allocates at construction)
 #   cfik_hal_socketcan   Linux SocketCAN transport (OS code; Linux only)
 #   cfik_hal_posix       the POSIX monotonic clock (OS code; header-only)
 # Consumers link the cfik::hal* aliases.

@@ -1,17 +1,24 @@
 #!/usr/bin/env python3
 """Compare two outputs of the step program (host reference vs. a cross-compiled run).
 
-Usage: compare_output.py REFERENCE CANDIDATE [--tol 1e-9] [--key-tol KEY=TOL ...]
+Usage: compare_output.py REFERENCE CANDIDATE [--tol 1e-11] [--key-tol KEY=TOL ...]
 
 Both files are "key token..." lines. Lines starting with '#' are target-only facts (stack use)
 and are skipped. Every other line must have the same key and the same number of tokens; tokens
 that are numbers must agree to |a - b| <= tol (absolute; the printed values are metres, radians
-and Jacobian entries of order 1), other tokens (status names, indices) must be equal. Exit
-status 0 when they agree, 1 with every difference listed otherwise, 2 on a usage error.
+and Jacobian entries of order 1, printed with 12 decimals, so the default 1e-11 allows a
+difference in the last printed digit only), other tokens (status names, indices) must be equal.
+A non-finite value on either side fails, even when both sides print the same: "nan", "inf" in
+any spelling, and the console's "+big"/"-big" (|v| >= 9e6, inf included). An empty reference,
+or a comparison that compared no number, fails too. Exit status 0 when they agree, 1 with every
+difference listed otherwise, 2 on a usage error or an unreadable file.
 """
 import argparse
 import math
 import sys
+
+# What console.cpp prints for |v| >= 9e6 (inf included).
+BIG = ("+big", "-big")
 
 
 def read(path):
@@ -20,6 +27,7 @@ def read(path):
 
 
 def number(tok):
+    """The token's value if it is a finite number, else None."""
     try:
         v = float(tok)
     except ValueError:
@@ -27,20 +35,41 @@ def number(tok):
     return v if math.isfinite(v) else None
 
 
+def non_finite(tok):
+    """True for a token that stands for a non-finite or out-of-range value."""
+    if tok.lower() in BIG:
+        return True
+    try:
+        return not math.isfinite(float(tok))
+    except ValueError:
+        return False
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("reference")
     ap.add_argument("candidate")
-    ap.add_argument("--tol", type=float, default=1e-9)
+    ap.add_argument("--tol", type=float, default=1e-11)
     ap.add_argument("--key-tol", action="append", default=[], metavar="KEY=TOL")
     args = ap.parse_args()
     key_tol = {}
     for kv in args.key_tol:
-        k, _, t = kv.partition("=")
-        key_tol[k] = float(t)
+        k, sep, t = kv.partition("=")
+        try:
+            key_tol[k] = float(t)
+        except ValueError:
+            sep = ""
+        if not sep or not k:
+            ap.error(f"--key-tol {kv!r}: expected KEY=TOL")
 
-    ref, got = read(args.reference), read(args.candidate)
+    try:
+        ref, got = read(args.reference), read(args.candidate)
+    except OSError as e:
+        print(f"compare_output: {e}", file=sys.stderr)
+        return 2
     problems = []
+    if not ref:
+        problems.append(f"reference {args.reference} has no line to compare")
     if len(ref) != len(got):
         problems.append(f"line count: reference {len(ref)}, candidate {len(got)}")
     worst = 0.0
@@ -51,6 +80,9 @@ def main():
             continue
         tol = key_tol.get(r[0], args.tol)
         for j, (a, b) in enumerate(zip(r[1:], g[1:]), start=1):
+            if non_finite(a) or non_finite(b):
+                problems.append(f"line {i} ({r[0]}) token {j}: '{a}' vs '{b}' (not finite)")
+                continue
             x, y = number(a), number(b)
             if x is None or y is None:
                 if a != b:
@@ -61,6 +93,8 @@ def main():
             worst = max(worst, d)
             if d > tol:
                 problems.append(f"line {i} ({r[0]}) token {j}: {a} vs {b} (|diff| {d:.3g} > {tol:g})")
+    if compared == 0:
+        problems.append("no number was compared")
     for p in problems:
         print("compare_output:", p, file=sys.stderr)
     status = "DIFFER" if problems else "agree"

@@ -1,6 +1,7 @@
 // Text output of the step program without stdio: the same digits on the host and on the
 // Cortex-M7, so the two runs can be compared line by line. No heap, no locale, no printf (newlib's
-// printf allocates its stream buffers with malloc). Real-time safe: yes (but output is slow I/O).
+// printf allocates its stream buffers with malloc). Real-time safe: as its WriteFn is
+// (semihosting and stdio: no).
 #pragma once
 
 #include <cstdint>

@@ -1,7 +1,11 @@
 /* The Cortex-M7 step program on QEMU's mps2-an500 (Arm AN500 FPGA image). Memory map of QEMU's
  * hw/arm/mps2.c (`info mtree`): ZBT SSRAM1 at 0x00000000 (4 MiB, code and the vector table,
- * VTOR resets to 0) and ZBT SSRAM2/3 at 0x20000000 (4 MiB, data, bss, stack). On a real part
- * CODE is the flash and DATA the SRAM; only the two ORIGIN/LENGTH pairs change. */
+ * VTOR resets to 0) and ZBT SSRAM2/3 at 0x20000000 (4 MiB: stack first, then data and bss).
+ * On a real part CODE is the flash and DATA the SRAM, and more than the two ORIGIN/LENGTH pairs
+ * changes: the vector table (startup_m7.cpp) has only 32 device interrupt entries, so a part with
+ * more interrupts needs a longer table; a table that is not at the address VTOR resets to needs
+ * VTOR set by the startup code, and VTOR needs the table aligned to its size rounded up to a
+ * power of two (16 + 32 entries: 64 words, 256 bytes; more interrupts, more alignment). */
 MEMORY
 {
   CODE (rx)  : ORIGIN = 0x00000000, LENGTH = 4M
@@ -10,7 +14,13 @@ MEMORY
 
 ENTRY(Reset_Handler)
 
-/* Stack reserved at the end of DATA; the program prints how much of it a step used. */
+/* The stack: __stack_size bytes at the start of DATA (ORIGIN(DATA) to ORIGIN(DATA) +
+ * __stack_size), below .data and .bss, growing down towards ORIGIN(DATA). An overflow thus
+ * leaves the RAM instead of running over .data and .bss: on a real part with nothing writable
+ * below ORIGIN(DATA) the write faults (a BusFault, or a lock-up when stacking that fault fails
+ * too). QEMU's mps2-an500 maps an unimplemented region below 0x20000000 (reads give zero, writes
+ * are ignored), so there it does not fault; the program (main_m7.cpp) therefore also fails when
+ * the painted high-water mark leaves less than a guard (1 KiB) of the reserved stack free. */
 __stack_size = 32K;
 
 SECTIONS
@@ -53,6 +63,16 @@ SECTIONS
     __init_array_end = .;
   } > CODE
 
+  /* First in DATA (see __stack_size): ORIGIN(DATA) is 8-byte aligned, as AAPCS wants the stack. */
+  .stack (NOLOAD) :
+  {
+    . = ALIGN(8);
+    __stack_bottom = .;
+    . += __stack_size;
+    __stack_top = .;
+  } > DATA
+  ASSERT(__stack_bottom == ORIGIN(DATA), "the stack must be first in DATA")
+
   .data :
   {
     . = ALIGN(8);
@@ -71,14 +91,6 @@ SECTIONS
     *(COMMON)
     . = ALIGN(8);
     __bss_end = .;
-  } > DATA
-
-  .stack (NOLOAD) :
-  {
-    . = ALIGN(8);
-    __stack_bottom = .;
-    . += __stack_size;
-    __stack_top = .;
   } > DATA
 
   /* Destructors never run: the program ends through semihosting SYS_EXIT. */

@@ -53,6 +53,11 @@ std::size_t stack_bytes_used() noexcept {
                                   reinterpret_cast<std::uintptr_t>(w));
 }
 
+std::size_t stack_bytes_reserved() noexcept {
+  return static_cast<std::size_t>(reinterpret_cast<std::uintptr_t>(__stack_top) -
+                                  reinterpret_cast<std::uintptr_t>(__stack_bottom));
+}
+
 }  // namespace cfik::baremetal
 
 extern "C" {

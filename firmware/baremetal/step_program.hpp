@@ -9,7 +9,8 @@
 namespace cfik::baremetal {
 
 /// Runs the step and prints it. Returns 0 when every printed number is finite and the result is
-/// plausible, 1 otherwise. Real-time safe: yes (fixed-size storage only; output is slow I/O).
+/// plausible, 1 otherwise. Real-time safe: no (a test program: fixed-size storage only, but it
+/// prints through `out`, about a hundred blocking semihosting calls on the target).
 int run_step_program(Console& out) noexcept;
 
 }  // namespace cfik::baremetal

@@ -3,9 +3,11 @@
 // (the CANopen master, the drive simulator) does not know which one it has. OS-free.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 #include "cfik_hal/can_frame.hpp"
+#include "cfik_hal/interface_delete.hpp"
 
 namespace cfik::hal {
 
@@ -38,6 +40,9 @@ class CanTransport {
   CanTransport(const CanTransport&) = delete;
   CanTransport& operator=(const CanTransport&) = delete;
   virtual ~CanTransport() = default;
+  /// Deletion through the interface: the global heap on hosted builds, a trap on heap-free ones
+  /// (cfik_hal/interface_delete.hpp says why). Real-time safe: no.
+  static void operator delete(void* p, std::size_t size) noexcept { detail::interface_delete(p, size); }
 
   /// Queues one frame; never blocks. Frames failing valid_for_send() are rejected with error.
   /// Real-time safe: yes.

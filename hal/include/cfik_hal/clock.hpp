@@ -3,7 +3,10 @@
 // runs) advances only when told to.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+
+#include "cfik_hal/interface_delete.hpp"
 
 namespace cfik::hal {
 
@@ -13,6 +16,9 @@ class Clock {
   Clock(const Clock&) = delete;
   Clock& operator=(const Clock&) = delete;
   virtual ~Clock() = default;
+  /// Deletion through the interface: the global heap on hosted builds, a trap on heap-free ones
+  /// (cfik_hal/interface_delete.hpp says why). Real-time safe: no.
+  static void operator delete(void* p, std::size_t size) noexcept { detail::interface_delete(p, size); }
 
   /// Monotonic time in microseconds. Real-time safe: yes.
   virtual std::uint64_t now_us() noexcept = 0;

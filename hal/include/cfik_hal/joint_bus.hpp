@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "cfik_hal/interface_delete.hpp"
 #include "cfik_hal/joint_types.hpp"
 
 namespace cfik::hal {
@@ -23,6 +24,9 @@ class JointBus {
   JointBus(const JointBus&) = delete;
   JointBus& operator=(const JointBus&) = delete;
   virtual ~JointBus() = default;
+  /// Deletion through the interface: the global heap on hosted builds, a trap on heap-free ones
+  /// (cfik_hal/interface_delete.hpp says why). Real-time safe: no.
+  static void operator delete(void* p, std::size_t size) noexcept { detail::interface_delete(p, size); }
 
   /// unconfigured -> inactive. Validates the config (1..kMaxJoints joints, period > 0,
   /// finite initial positions) and sizes every buffer. On anything but ok the bus stays

@@ -22,8 +22,10 @@ set(CMAKE_C_FLAGS_INIT "${CFIK_M7_CPU_FLAGS} -ffunction-sections -fdata-sections
 # <stdlib.h> skips in strict ISO mode (-std=c++17). The firmware no longer uses such code (its
 # Cholesky is its own, docs/cross.md); this keeps the bare-metal image on the host's path if any
 # comes back, and the symbol check still fails the build on a heap reference.
+# CFIK_HAL_NO_HEAP: the HAL interfaces' operator delete traps instead of calling the global one,
+# so their virtual destructors do not link the heap (hal/include/cfik_hal/interface_delete.hpp).
 set(CMAKE_CXX_FLAGS_INIT
-    "${CFIK_M7_CPU_FLAGS} -ffunction-sections -fdata-sections -fno-exceptions -fno-rtti -fno-threadsafe-statics -fno-asynchronous-unwind-tables -DEIGEN_ALLOCA=__builtin_alloca")
+    "${CFIK_M7_CPU_FLAGS} -ffunction-sections -fdata-sections -fno-exceptions -fno-rtti -fno-threadsafe-statics -fno-asynchronous-unwind-tables -DEIGEN_ALLOCA=__builtin_alloca -DCFIK_HAL_NO_HEAP=1")
 set(CMAKE_EXE_LINKER_FLAGS_INIT "${CFIK_M7_CPU_FLAGS} --specs=nano.specs -nostartfiles -Wl,--gc-sections")
 
 # Target libraries only from the toolchain; header-only Eigen from the host path.
