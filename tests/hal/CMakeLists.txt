@@ -23,3 +23,7 @@ if(TARGET cfik_hal_socketcan)
   cfik_add_gtest(hal_test_socketcan_frames SOURCES socketcan/test_frame_conversion.cpp LIBS cfik::hal_socketcan)
   target_include_directories(hal_test_socketcan_frames PRIVATE ${PROJECT_SOURCE_DIR}/hal/socketcan)
 endif()
+# The interfaces' operator delete (cfik_hal/interface_delete.hpp): the hosted build's, and the
+# heap-free build's trap, which needs a binary of its own (CFIK_HAL_NO_HEAP differs).
+cfik_add_gtest(hal_test_interface_delete SOURCES interface_delete/test_hosted.cpp LIBS cfik::hal)
+cfik_add_gtest(hal_test_interface_delete_trap SOURCES interface_delete/test_trap.cpp LIBS cfik::hal)

@@ -1,0 +1,37 @@
+// Heap-free builds (CFIK_HAL_NO_HEAP 1, as the cortex-m7 toolchain sets it): the HAL interfaces'
+// operator delete traps instead of calling the global one (cfik_hal/interface_delete.hpp), so
+// deleting a backend through an interface, which such a build must never do, stops the program
+// rather than touching a heap. A binary of its own: mixing this setting with the hosted one in
+// one program would break the one-definition rule.
+#define CFIK_HAL_NO_HEAP 1
+
+#include <gtest/gtest.h>
+
+#include "cfik_hal/joint_bus.hpp"
+
+namespace cfik::hal {
+namespace {
+
+class Bus final : public JointBus {
+ protected:
+  Result on_configure(const BusConfig&) override { return Result::ok; }
+  Result on_activate() override { return Result::ok; }
+  Result on_read(std::uint64_t, JointState*) override { return Result::ok; }
+  Result on_write(std::uint64_t, const JointCommand*) override { return Result::ok; }
+  Result on_deactivate() override { return Result::ok; }
+  Result on_cleanup() override { return Result::ok; }
+};
+
+TEST(InterfaceDeleteDeathTest, DeletingThroughTheInterfaceTraps) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  JointBus* bus = new Bus;  // the test's own heap; on the target nothing would be
+  EXPECT_DEATH(delete bus, "");
+}
+
+TEST(InterfaceDelete, ABusOnTheStackNeedsNoOperatorDelete) {
+  Bus bus;  // the way a heap-free firmware holds it: destroyed, never deleted
+  EXPECT_EQ(bus.state(), LifecycleState::unconfigured);
+}
+
+}  // namespace
+}  // namespace cfik::hal
