@@ -17,6 +17,7 @@ inline constexpr std::uint64_t kQuerySeed = 0x5EEDC0DE2015ull;
 /// Half-width of the near-seed perturbation (rad per joint).
 inline constexpr double kNearRad = 0.1;
 
+/// A configuration uniform inside the position limits. Real-time safe: yes.
 template <class R>
 typename R::Q random_q(Rng& rng) {
   typename R::Q q;
@@ -32,6 +33,8 @@ struct Cases {
   std::vector<Pose<double>> target;  ///< X_BT as cfik's Pose
 };
 
+/// n random reachable targets with their mid and near seeds. Real-time safe: no (it fills
+/// std::vectors; set-up before the timed loop).
 template <class R>
 Cases<R> make_cases(int n) {
   Cases<R> c;
@@ -67,6 +70,8 @@ struct Stats {
   int late = 0;  ///< accurate results that came after the timeout (counted as failures)
 };
 
+/// Success rate, mean, true median (the mean of the two middle values for an even count) and
+/// maximum. Real-time safe: no (it sorts a copy; report time only).
 inline Stats summarize(std::vector<double> us, int ok) {
   Stats s;
   if (us.empty()) return s;

@@ -14,14 +14,17 @@ class CfikPeer {
  public:
   using Solver = cfik::Solver<typename R::Chain, typename R::Compact, double>;
 
+  /// The solver's parameters with the protocol's stop test. Real-time safe: yes.
   static cfik::SolverParams<double> params(double tol) {
     cfik::SolverParams<double> p;
     p.eps_pose_norm = tol;
     return p;
   }
 
+  /// Real-time safe: yes (the solver holds fixed-size storage only).
   explicit CfikPeer(double tol) : solver_(params(tol)) {}
 
+  /// One protocol query: Solver::solve with no scene. Real-time safe: yes (as Solver::solve).
   cfik::SolveResult<double> solve(const typename R::Q& seed, const Pose<double>& X_BT, typename R::Q& q_out) {
     cfik::Target<double> t;
     t.X_BT = X_BT;

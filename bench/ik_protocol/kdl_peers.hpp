@@ -13,6 +13,10 @@
 //   exactly the protocol's ||e||_2 <= eps (KDL's default weights rotation by 0.01). LMA ignores
 //   joint limits: its output is wrapped by multiples of 2 pi into the limits where possible
 //   (inside the timed region); a solution that stays outside the limits is a failure.
+//
+// Nothing in this file is real-time safe: KDL allocates (KDL::Chain, JntArray, its solvers
+// use Eigen dynamic matrices) and the wrappers read steady_clock. They are the peers being
+// compared, timed as they are.
 #pragma once
 
 #include <kdl/chain.hpp>

@@ -7,7 +7,7 @@
 
 namespace cfik::bench {
 
-/// splitmix64 step: used only to expand one 64-bit seed into the xoshiro state.
+/// splitmix64 step: used only to expand one 64-bit seed into the xoshiro state. Real-time safe: yes.
 inline std::uint64_t splitmix64(std::uint64_t& x) noexcept {
   x += 0x9E3779B97F4A7C15ull;
   std::uint64_t z = x;
@@ -16,6 +16,7 @@ inline std::uint64_t splitmix64(std::uint64_t& x) noexcept {
   return z ^ (z >> 31);
 }
 
+/// Every member is real-time safe (integer arithmetic on four words of state).
 class Rng {
  public:
   explicit Rng(std::uint64_t seed) noexcept {

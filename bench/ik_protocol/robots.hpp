@@ -16,7 +16,8 @@
 namespace cfik::bench {
 
 // One traits struct per arm: the chain type, the sphere set used by cfik in the protocol
-// (compact), the DH constants for building the KDL peer, and the FK used for evaluation.
+// (compact), the DH constants for building the KDL peer, and the FK used for evaluation
+// (fk: real-time safe, yes).
 #define CFIK_BENCH_ROBOT(Traits, ns, label)                                              \
   struct Traits {                                                                        \
     using Chain = ::cfik::model::ns::Chain;                                              \
@@ -43,7 +44,8 @@ CFIK_BENCH_ROBOT(Iiwa7, iiwa7, "iiwa7");
 CFIK_BENCH_ROBOT(BaxterRight, baxter_right, "baxter_right");
 #undef CFIK_BENCH_ROBOT
 
-/// The protocol's error: e = [p_T - p_E; rotation vector of R_T R_E^T], both in B.
+/// The protocol's error: e = [p_T - p_E; rotation vector of R_T R_E^T], both in B. Real-time
+/// safe: yes (fixed-size Eigen).
 inline Eigen::Matrix<double, 6, 1> pose_error(const Eigen::Matrix4d& X_BT,
                                               const Eigen::Matrix4d& X_BE) noexcept {
   Eigen::Matrix<double, 6, 1> e;
@@ -54,7 +56,7 @@ inline Eigen::Matrix<double, 6, 1> pose_error(const Eigen::Matrix4d& X_BT,
   return e;
 }
 
-/// True when every joint is finite and inside [kQMin, kQMax] (no tolerance).
+/// True when every joint is finite and inside [kQMin, kQMax] (no tolerance). Real-time safe: yes.
 template <class R>
 bool inside_limits(const typename R::Q& q) noexcept {
   for (int j = 0; j < R::kDof; ++j) {
@@ -65,6 +67,7 @@ bool inside_limits(const typename R::Q& q) noexcept {
 }
 
 /// The strict success test: q inside the limits and ||e||_2 <= tol, judged with the generated FK.
+/// Real-time safe: yes.
 template <class R>
 bool strict_success(const typename R::Q& q, const Eigen::Matrix4d& X_BT, double tol,
                     double* err_out = nullptr) noexcept {
@@ -79,7 +82,7 @@ bool strict_success(const typename R::Q& q, const Eigen::Matrix4d& X_BT, double 
   return err <= tol;
 }
 
-/// Row-major 4x4 constant -> Eigen.
+/// Row-major 4x4 constant -> Eigen. Real-time safe: yes.
 inline Eigen::Matrix4d to_matrix(const std::array<double, 16>& m) noexcept {
   Eigen::Matrix4d X;
   for (int r = 0; r < 4; ++r)

@@ -16,7 +16,8 @@ using Solver = cfik::Solver<Chain, Compact, double>;
 using Q = Solver::JointVector;
 using SceneT = cfik::Scene<double>;
 
-/// A working posture in front of the right side of the torso (inside every limit).
+/// A working posture in front of the right side of the torso (inside every limit). Real-time
+/// safe: yes.
 inline Q working_posture() {
   Q q;
   q << 0.2, -0.6, 0.3, 1.4, -0.3, 0.9, 0.2;
@@ -39,7 +40,8 @@ enum class Obstacles { none = 0, five = 5, human_coarse = 14, human_detailed = 3
 /// The scene at time t (s): a person at (walk_x, y(t)) facing the way they walk (theta = pi/2),
 /// p_B = (x_H, y_H, kFloorZ) + Rz(theta) p_H, every sphere with v_B = (0, kWalkSpeed, 0); or 5
 /// spheres: three still ones near the arm (inside the neighbour region, clear of it) and two
-/// balls moving at 1 m/s along lines 0.1 m and 0.25 m nearer than walk_x.
+/// balls moving at 1 m/s along lines 0.1 m and 0.25 m nearer than walk_x. Real-time safe: yes
+/// once the scene holds the set (it only overwrites entries then; it runs in the timed loops).
 template <class SceneType>
 void fill_scene(Obstacles which, double walk_x, double t, SceneType& scene) {
   const double period = (kWalkY1 - kWalkY0) / kWalkSpeed;
@@ -99,6 +101,7 @@ class MovingTarget {
     centre_ = X.topRightCorner<3, 1>();
     centre_.y() -= kRadius;  // the circle passes through the working posture's pose at angle 0
   }
+  /// The target at time t (s). Real-time safe: yes.
   const Target<double>& at(double t) {
     const double a = kSpeed / kRadius * t;
     target_.X_BT.p = centre_ + kRadius * Vec3<double>(0.0, std::cos(a), std::sin(a));

@@ -14,6 +14,11 @@
 //   BM_SolveMid_*      the protocol's cold solve: seed at the middle of the limits.
 // The scene update (set_sphere for every moving sphere) is inside the timed loop; it costs
 // tens of nanoseconds. Counters: iterations per call and the share of converged calls.
+// The moving benchmarks run a fixed number of calls: exactly one walk of the person (2,600 calls
+// of 1 ms), from t = 0 and the working posture, after one untimed walk that warms the caches, so
+// every run and repetition times the same sequence. With Google Benchmark's own iteration count,
+// the share of calls with the person near the arm depended on how many calls its ramp-up chose
+// (before 2026-12-18).
 // Report medians: --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -25,6 +30,9 @@ namespace cfik::bench::track {
 namespace {
 
 constexpr double kDt = 1e-3;
+/// Calls in one walk of the person (fill_scene repeats with this period).
+constexpr benchmark::IterationCount kWalkCalls =
+    static_cast<benchmark::IterationCount>((kWalkY1 - kWalkY0) / kWalkSpeed / kDt + 0.5);
 
 template <bool kUseSolve>
 void run_moving(benchmark::State& state, double walk_x) {
@@ -34,10 +42,9 @@ void run_moving(benchmark::State& state, double walk_x) {
   Solver solver(p);
   SceneT scene;
   MovingTarget target;
-  Q q = working_posture(), q_cmd;
+  Q q, q_cmd;
   double t = 0;
-  long iterations = 0, converged = 0, holds = 0, calls = 0;
-  for (auto _ : state) {
+  auto step = [&]() {
     t += kDt;
     fill_scene(which, walk_x, t, scene);
     const Target<double>& x = target.at(t);
@@ -49,6 +56,17 @@ void run_moving(benchmark::State& state, double walk_x) {
     }
     benchmark::DoNotOptimize(q_cmd);
     q = q_cmd;
+    return r;
+  };
+  // One untimed walk first: the timed walk then runs with warm caches and branch predictors, as
+  // in a long run. (Timed from cold, one walk cost up to 50% more per call for BM_Track/0.)
+  q = working_posture();
+  for (benchmark::IterationCount i = 0; i < kWalkCalls; ++i) step();
+  q = working_posture();
+  t = 0;
+  long iterations = 0, converged = 0, holds = 0, calls = 0;
+  for (auto _ : state) {
+    const SolveResult<double> r = step();
     iterations += r.iterations;
     converged += r.status == Status::converged;
     holds += r.status == Status::hold;
@@ -63,9 +81,9 @@ void BM_Track(benchmark::State& state) { run_moving<false>(state, kWalkPass); }
 void BM_TrackCross(benchmark::State& state) { run_moving<false>(state, kWalkCross); }
 void BM_SolveWarm(benchmark::State& state) { run_moving<true>(state, kWalkPass); }
 
-BENCHMARK(BM_Track)->Arg(0)->Arg(5)->Arg(14)->Arg(38);
-BENCHMARK(BM_TrackCross)->Arg(5)->Arg(14)->Arg(38);
-BENCHMARK(BM_SolveWarm)->Arg(0)->Arg(5)->Arg(14)->Arg(38);
+BENCHMARK(BM_Track)->Arg(0)->Arg(5)->Arg(14)->Arg(38)->Iterations(kWalkCalls);
+BENCHMARK(BM_TrackCross)->Arg(5)->Arg(14)->Arg(38)->Iterations(kWalkCalls);
+BENCHMARK(BM_SolveWarm)->Arg(0)->Arg(5)->Arg(14)->Arg(38)->Iterations(kWalkCalls);
 
 template <class R, bool kNear>
 void run_protocol(benchmark::State& state) {

@@ -13,7 +13,9 @@
 //             (1 + max_restarts) iterations) on an empty and on a full scene;
 //   anything else: the adversarial corpus, with the shipped default parameters.
 //
-// Not real-time code (std::vector, std::string, std::function): it builds inputs.
+// Real-time safe: no, for everything here that builds inputs (std::vector, std::string,
+// std::function, random draws); yes for the measured part, PoisonedView and call() (noexcept,
+// no allocation), which say so where they are declared.
 #pragma once
 
 #include <Eigen/Core>
@@ -92,7 +94,8 @@ struct CorpusSize {
 };
 
 // ---------------------------------------------------------------------------------------------
-// The scene view that hands a NaN to the solver (see Poison).
+// The scene view that hands a NaN to the solver (see Poison). Every member is real-time safe
+// (copies of one entry each, no allocation).
 
 template <class Inner>
 class PoisonedView {
@@ -137,14 +140,15 @@ class PoisonedView {
   CylinderObstacle<double> cylinder_{};
 };
 
-/// The entry's scene, from empty.
+/// The entry's scene, from empty. Real-time safe: no (it runs the entry's std::function).
 template <class R>
 void build_scene(const Entry<R>& e, SceneT& scene) {
   scene.clear();
   if (e.build_scene) e.build_scene(scene);
 }
 
-/// Prepares a call outside any measurement: the entry's parameters and its scene.
+/// Prepares a call outside any measurement: the entry's parameters and its scene. Real-time
+/// safe: no (as build_scene).
 template <class R, class SolverT>
 void prepare(SolverT& solver, const Entry<R>& e, SceneT& scene) {
   solver.set_params(e.params);
@@ -152,6 +156,7 @@ void prepare(SolverT& solver, const Entry<R>& e, SceneT& scene) {
 }
 
 /// Exactly one solver call of the entry (what the callgrind window and the timers wrap).
+/// Real-time safe: yes (as Solver::solve / track).
 template <class R, class SolverT>
 SolveResult<double> call(SolverT& solver, const Entry<R>& e, const SceneT& scene, typename R::Q& q_out) noexcept {
   if (e.poison == Poison::none) {
@@ -324,9 +329,12 @@ inline SphereObstacle<double> sphere(const Vec3<double>& p_B, double r_m, const 
 /// pairs; a receding sphere can still approach another arm sphere, so "clear" is geometric,
 /// not psi <= 0); otherwise placed at gaps in [-r, 0.3 m], many overlapping the arm, moving
 /// in random directions. Half the spheres move at 0.5 m/s (people, other arms), boxes and
-/// cylinders are static.
+/// cylinders are static. `all_fast` (the bound case): every sphere moves, at 3 m/s, which widens
+/// its neighbour region to at least (3 m/s) tau = 6 m, so every sphere pair is evaluated. The
+/// static shapes' pairs are only as many as the geometry allows: a box or cylinder within
+/// nr_factor r_m of one arm sphere is beyond that of most others.
 template <class R>
-void fill_capacity(const typename R::Q& q, bool clear, std::uint64_t seed, SceneT& scene) {
+void fill_capacity(const typename R::Q& q, bool clear, std::uint64_t seed, SceneT& scene, bool all_fast = false) {
   Rng rng(seed);
   const Centres<R> p_BS = centres_of<R>(q);
   constexpr int M = R::Compact::kSpheres;
@@ -350,11 +358,11 @@ void fill_capacity(const typename R::Q& q, bool clear, std::uint64_t seed, Scene
     const double r = rng.uniform(0.03, 0.1);
     const Vec3<double> p = place(r);
     Vec3<double> v = Vec3<double>::Zero();
-    if (i % 2) {
+    if (all_fast || i % 2) {
       int nearest = 0;
       for (int k = 1; k < M; ++k)
         if ((p - p_BS.col(k)).norm() < (p - p_BS.col(nearest)).norm()) nearest = k;
-      v = 0.5 * (clear ? Vec3<double>((p - p_BS.col(nearest)).normalized()) : random_unit(rng));
+      v = (all_fast ? 3.0 : 0.5) * (clear ? Vec3<double>((p - p_BS.col(nearest)).normalized()) : random_unit(rng));
     }
     scene.add_sphere(sphere(p, r, v));
   }
@@ -412,7 +420,9 @@ double closest_approach_s(const typename R::Q& q, double walk_x) {
 }  // namespace detail
 
 // ---------------------------------------------------------------------------------------------
-// Per-arm set-up: a working posture inside every limit and the person's walking line.
+// Per-arm set-up: a working posture inside every limit, the person's walking line, and two
+// postures where the 6 x n Jacobian loses rank (its smallest singular value is below 1e-9,
+// which worst_case_test checks with an SVD): stretched_posture() and wrist_posture().
 
 template <class R>
 struct ArmSetup;
@@ -428,12 +438,42 @@ struct ArmSetup<Iiwa7> {
   /// The iiwa stands on a 0.93 m table (fill_scene's floor at z = -0.93 in B); walking 1.10 m in
   /// front of the base leaves about 10 cm between the person's spheres and the arm's.
   static constexpr double kWalkX_m = 1.10;
+  /// q = 0: the arm straight up, every pitch joint at 0 and the roll axes on one line (rank 3).
+  static Iiwa7::Q stretched_posture() { return Iiwa7::Q::Zero(); }
+  /// The working posture with joints 2 and 6 (indices 1 and 5) at 0: the axes of joints 1 and 3,
+  /// and of 5 and 7, coincide (rank 5). One aligned pair alone leaves the 7-joint arm full rank.
+  static Iiwa7::Q wrist_posture() {
+    Iiwa7::Q q = working_posture();
+    q[1] = 0.0;
+    q[5] = 0.0;
+    return q;
+  }
 };
 
 template <>
 struct ArmSetup<BaxterRight> {
   static BaxterRight::Q working_posture() { return track::working_posture(); }
   static constexpr double kWalkX_m = track::kWalkPass;  // bench/track's "pass" line
+  // Baxter's link offsets (0.069 m at the shoulder and the elbow, 0.01 m at the wrist) keep q = 0
+  // and "joint 6 at 0" full rank (smallest singular values 0.024 and 0.15). These two postures
+  // were found by minimising the smallest singular value over two joints from the working
+  // posture (coordinate descent to 1e-16, 2026-12-18); the values are the minimisers.
+  /// The elbow (e1, index 3) stretched so that shoulder, elbow and wrist line up, and the wrist
+  /// (w1, index 5) at the angle that lines up the offset wrist: the arm loses the direction along
+  /// itself (rank 5).
+  static BaxterRight::Q stretched_posture() {
+    BaxterRight::Q q = working_posture();
+    q[3] = 0.1908409579579321;
+    q[5] = 0.013705209332988563;
+    return q;
+  }
+  /// The wrist (w0 = index 4, w1 = index 5) where the axes of w0 and w2 line up (rank 5).
+  static BaxterRight::Q wrist_posture() {
+    BaxterRight::Q q = working_posture();
+    q[4] = 1.5934583552033579;
+    q[5] = 0.02670968049441122;
+    return q;
+  }
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -505,33 +545,31 @@ Corpus<R> make_corpus(const CorpusSize& size = CorpusSize{}) {
 
   // --- singular configurations --------------------------------------------------------------
   {
-    const Q q0 = Q::Zero();
+    const Q qs = ArmSetup<R>::stretched_posture();
     Frames<R> f;
-    centres_of<R>(q0, &f);
-    const Target<double> x0 = target_of<R>(q0);
-    const Vec3<double> u = (x0.X_BT.p - f.p_BJ[1]).normalized();  // shoulder -> hand
-    b.add("singular", "singular_q0_at_target", q0, x0);
-    Target<double> t = x0;
-    t.X_BT.p -= 0.05 * u;  // along the straight arm: the direction the Jacobian loses
-    b.add("singular", "singular_q0_pull_along_arm", q0, t);
-    // The two below are just out of reach for iiwa7 (the straight arm is the longest one: a
-    // 5 cm shift or a tilt at the same height needs a longer arm); the solver must still end.
-    t = x0;
+    centres_of<R>(qs, &f);
+    const Target<double> xs = target_of<R>(qs);
+    const Vec3<double> u = (xs.X_BT.p - f.p_BJ[1]).normalized();  // shoulder -> hand
+    b.add("singular", "singular_stretched_at_target", qs, xs);
+    Target<double> t = xs;
+    t.X_BT.p -= 0.05 * u;  // along the stretched arm: the direction the Jacobian loses
+    b.add("singular", "singular_stretched_pull_along_arm", qs, t);
+    // For iiwa7 the two below are just out of reach (the straight arm is the longest one: a 5 cm
+    // shift or a tilt at the same height needs a longer arm); the solver must still end.
+    t = xs;
     t.X_BT.p += 0.05 * perpendicular(u);
-    b.add("singular", "singular_q0_lateral_5cm", q0, t);
-    t = x0;
-    t.X_BT.R = Eigen::AngleAxisd(0.3, perpendicular(u)).toRotationMatrix() * x0.X_BT.R;
-    b.add("singular", "singular_q0_tilt_0p3rad", q0, t);
-    // Wrist singular: joint 6 (index 5) at 0 aligns the axes of joints 5 and 7.
-    Q qw = q_work;
-    qw[5] = 0.0;
+    b.add("singular", "singular_stretched_lateral_5cm", qs, t);
+    t = xs;
+    t.X_BT.R = Eigen::AngleAxisd(0.3, perpendicular(u)).toRotationMatrix() * xs.X_BT.R;
+    b.add("singular", "singular_stretched_tilt_0p3rad", qs, t);
+    const Q qw = ArmSetup<R>::wrist_posture();
     const Target<double> xw = target_of<R>(qw);
     t = xw;
     t.X_BT.R = xw.X_BT.R * Eigen::AngleAxisd(0.2, Vec3<double>::UnitX()).toRotationMatrix();
-    b.add("singular", "wrist_singular_rotate_0p2rad", qw, t);
+    b.add("singular", "singular_wrist_rotate_0p2rad", qw, t);
     t = xw;
     t.X_BT.p += Vec3<double>(0.0, 0.03, 0.0);
-    b.add("singular", "wrist_singular_shift_3cm", qw, t);
+    b.add("singular", "singular_wrist_shift_3cm", qw, t);
   }
 
   // --- targets at joint-limit corners (FK of q at the limits) ---------------------------------
@@ -632,32 +670,33 @@ Corpus<R> make_corpus(const CorpusSize& size = CorpusSize{}) {
     // configuration: inside = outside + 1, which worst_case_test checks).
     const Target<double> x_at_q = x_work;
     const std::pair<const char*, double> sides[] = {{"inside", -1e-6}, {"outside", +1e-6}};
-    for (const auto& [side, eps] : sides) {
-      const Vec3<double> p_fixed0 = p_BS.col(m) + u * (r_m + r_obs + fixed_m + eps);
-      const Vec3<double> p_wide0 = p_BS.col(m) + u * (r_m + r_obs + widened_m + eps);
-      b.add("neighbour_boundary", std::string("nr_static_boundary_at_q_") + side, q_work, x_at_q,
-            [p_fixed0, r_obs](SceneT& s) { s.add_sphere(sphere(p_fixed0, r_obs)); }, true, false);
-      b.add("neighbour_boundary", std::string("nr_speed_widened_boundary_at_q_") + side, q_work, x_at_q,
-            [p_wide0, r_obs](SceneT& s) { s.add_sphere(sphere(p_wide0, r_obs)); }, false, true);
-    }
+    // A box of half-extent h whose bounding sphere (radius rb) touches the region boundary: the
+    // box pre-filter compares that sphere's gap, so it straddles the region like a sphere does.
+    const double h = 0.05, rb = std::sqrt(3.0) * h;
+    auto box_at = [h](const Vec3<double>& p) {
+      return [p, h](SceneT& s) {
+        BoxObstacle<double> bx;
+        bx.X_BO.p = p;
+        bx.half_extents_m = Vec3<double>(h, h, h);
+        s.add_box(bx);
+      };
+    };
+    // Each case at the boundary of the entry point it runs on: solve's static region
+    // (nr_factor r_m) and track's widened one (the arm's own speed bound x tau). Track's region
+    // at nr_factor r_m would hold the obstacle on both sides, so no track case is placed there.
     for (const auto& [side, eps] : sides) {
       const Vec3<double> p_fixed = p_BS.col(m) + u * (r_m + r_obs + fixed_m + eps);
       const Vec3<double> p_wide = p_BS.col(m) + u * (r_m + r_obs + widened_m + eps);
-      b.add("neighbour_boundary", std::string("nr_static_boundary_") + side, q_work, x_near,
-            [p_fixed, r_obs](SceneT& s) { s.add_sphere(sphere(p_fixed, r_obs)); }, true, false);
-      b.add("neighbour_boundary", std::string("nr_fixed_nr_factor_r_") + side, q_work, x_near,
-            [p_fixed, r_obs](SceneT& s) { s.add_sphere(sphere(p_fixed, r_obs)); }, false, true);
-      b.add("neighbour_boundary", std::string("nr_speed_widened_boundary_") + side, q_work, x_near,
-            [p_wide, r_obs](SceneT& s) { s.add_sphere(sphere(p_wide, r_obs)); }, false, true);
-      // A box whose bounding sphere touches the static region boundary (the box pre-filter).
-      const double h = 0.05, rb = std::sqrt(3.0) * h;
-      const Vec3<double> p_box = p_BS.col(m) + u * (r_m + rb + fixed_m + eps);
-      b.add("neighbour_boundary", std::string("nr_box_bound_boundary_") + side, q_work, x_near, [p_box, h](SceneT& s) {
-        BoxObstacle<double> bx;
-        bx.X_BO.p = p_box;
-        bx.half_extents_m = Vec3<double>(h, h, h);
-        s.add_box(bx);
-      });
+      const Vec3<double> p_box_fixed = p_BS.col(m) + u * (r_m + rb + fixed_m + eps);
+      const Vec3<double> p_box_wide = p_BS.col(m) + u * (r_m + rb + widened_m + eps);
+      auto sphere_at = [r_obs](const Vec3<double>& p) { return [p, r_obs](SceneT& s) { s.add_sphere(sphere(p, r_obs)); }; };
+      for (const auto& [stem, target] : {std::pair<const char*, Target<double>>{"_at_q_", x_at_q}, {"_", x_near}}) {
+        const std::string suffix = std::string(stem) + side;
+        b.add("neighbour_boundary", "nr_static_boundary" + suffix, q_work, target, sphere_at(p_fixed), true, false);
+        b.add("neighbour_boundary", "nr_speed_widened_boundary" + suffix, q_work, target, sphere_at(p_wide), false, true);
+        b.add("neighbour_boundary", "nr_box_static_boundary" + suffix, q_work, target, box_at(p_box_fixed), true, false);
+        b.add("neighbour_boundary", "nr_box_widened_boundary" + suffix, q_work, target, box_at(p_box_wide), false, true);
+      }
     }
   }
 
@@ -769,7 +808,7 @@ Corpus<R> make_corpus(const CorpusSize& size = CorpusSize{}) {
     b.last().params = no_stall;
     if (size.bound_capacity_full) {
       b.add("bound", "bound_no_stall_unreachable_capacity_full", q_work, far,
-            [q_work](SceneT& s) { fill_capacity<R>(q_work, true, 0xB0DDull, s); }, true, false);
+            [q_work](SceneT& s) { fill_capacity<R>(q_work, true, 0xB0DDull, s, true); }, true, false);
       b.last().group = Group::bound;
       b.last().params = no_stall;
     }

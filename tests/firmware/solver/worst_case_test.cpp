@@ -11,6 +11,8 @@
 // straddle the region, the normal track sequence replays to its recorded commands.
 #include <gtest/gtest.h>
 
+#include <Eigen/SVD>
+
 #include <cmath>
 #include <limits>
 #include <set>
@@ -72,6 +74,16 @@ struct Run {
     return r;
   }
 };
+
+/// The smallest singular value of the 6 x n end-effector Jacobian at q.
+template <class R>
+double smallest_singular_value(const typename R::Q& q) {
+  typename R::Chain::template Frames<double> f;
+  R::Chain::link_frames(q, f);
+  Eigen::Matrix<double, 6, R::kDof> J;
+  R::Chain::jacobian(f, J);
+  return Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues().minCoeff();
+}
 
 template <class R>
 class WorstCase : public ::testing::Test {};
@@ -203,6 +215,21 @@ TYPED_TEST(WorstCase, CapacityCasesFillEveryCapacity) {
     c.radius_m = c.half_length_m = 0.1;
     EXPECT_EQ(scene.add_cylinder(c), cfik::AddResult::capacity_exceeded);
     EXPECT_EQ(scene.sphere_count(), wc::SceneT::kMaxSpheres);
+    // The bound case's spheres all move fast, so every sphere pair is inside the neighbour
+    // region (surface gap <= max(nr_factor r_m, (|v| + the arm's speed bound) tau)) wherever the
+    // arm goes: each gap at e.q is below |v| tau by more than any arm sphere can move (2.6 m,
+    // twice the longer arm's reach). The static shapes' pairs only where the geometry allows.
+    if (e.group == wc::Group::bound) {
+      const auto p_BS = wc::detail::centres_of<R>(e.q);
+      const double tau_s = e.params.tau_s;
+      for (int k = 0; k < scene.sphere_count(); ++k) {
+        const auto& o = scene.sphere(k);
+        for (int m = 0; m < R::Compact::kSpheres; ++m) {
+          const double gap = (o.p_B - p_BS.col(m)).norm() - o.radius_m - R::Compact::kRadius[static_cast<std::size_t>(m)];
+          EXPECT_LT(gap, o.v_B.norm() * tau_s - 2.6) << Run<R>::label(e) << " sphere " << k << " arm sphere " << m;
+        }
+      }
+    }
   }
   EXPECT_EQ(full, 2 * 5 + (test_size().bound_capacity_full ? 1 : 0));  // 5 cases x 2 entry points + bound
 }
@@ -219,7 +246,9 @@ TYPED_TEST(WorstCase, NeighbourBoundaryCasesStraddleTheRegion) {
     return 0;
   };
   const std::pair<wc::EntryPoint, std::string> pairs[] = {{wc::EntryPoint::solve, "nr_static_boundary_at_q_"},
-                                                          {wc::EntryPoint::track, "nr_speed_widened_boundary_at_q_"}};
+                                                          {wc::EntryPoint::track, "nr_speed_widened_boundary_at_q_"},
+                                                          {wc::EntryPoint::solve, "nr_box_static_boundary_at_q_"},
+                                                          {wc::EntryPoint::track, "nr_box_widened_boundary_at_q_"}};
   for (const auto& [ep, stem] : pairs) {
     const auto& in = run.result[find(ep, stem + "inside")];
     const auto& out = run.result[find(ep, stem + "outside")];
@@ -227,6 +256,22 @@ TYPED_TEST(WorstCase, NeighbourBoundaryCasesStraddleTheRegion) {
     EXPECT_EQ(in.iterations, 0) << stem;
     EXPECT_EQ(in.pairs_in_region, out.pairs_in_region + 1) << stem;
   }
+}
+
+TYPED_TEST(WorstCase, SingularCasesAreSingular) {
+  // The Jacobian at every singular case's q loses rank: its smallest singular value (an SVD of
+  // the generated Jacobian, which tests/model_gen checks against finite differences) is below
+  // 1e-9, where a generic posture has about 0.1 to 0.2.
+  using R = TypeParam;
+  const auto& run = Run<R>::get();
+  int cases = 0;
+  for (const auto& e : run.corpus.entries) {
+    if (e.family != "singular") continue;
+    ++cases;
+    EXPECT_LT(smallest_singular_value<R>(e.q), 1e-9) << Run<R>::label(e);
+  }
+  EXPECT_EQ(cases, 2 * 6);  // 6 cases x 2 entry points
+  EXPECT_GT(smallest_singular_value<R>(wc::ArmSetup<R>::working_posture()), 0.05);  // the check can fail
 }
 
 TYPED_TEST(WorstCase, NormalTrackStepsReplayTheirRecordedCommands) {
