@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <new>
+
 #include "cfik_hal/joint_bus.hpp"
 
 namespace cfik::hal {
@@ -24,8 +26,13 @@ class Bus final : public JointBus {
 
 TEST(InterfaceDeleteDeathTest, DeletingThroughTheInterfaceTraps) {
   GTEST_FLAG_SET(death_test_style, "threadsafe");
-  JointBus* bus = new Bus;  // the test's own heap; on the target nothing would be
+  // The test's own heap (on the target nothing would be). The delete runs only in the death
+  // test's child; the parent destroys the bus and frees the storage without a delete.
+  void* storage = ::operator new(sizeof(Bus));
+  JointBus* bus = new (storage) Bus;
   EXPECT_DEATH(delete bus, "");
+  bus->~JointBus();
+  ::operator delete(storage);
 }
 
 TEST(InterfaceDelete, ABusOnTheStackNeedsNoOperatorDelete) {

@@ -3,8 +3,7 @@
 set(CFIK_CROSS_TRIPLE aarch64-linux-gnu)
 set(CFIK_CROSS_PROCESSOR aarch64)
 set(CFIK_CROSS_QEMU qemu-aarch64)
-# Debian 12's aarch64-linux-gnu-g++ 12.2 stops with an internal compiler error (in
-# vect_transform_reduction, tree-vect-loop.cc:7457) on tests/firmware/vo/sphere_sphere_test.cpp at
-# -O3; without the loop vectorizer it compiles. Remove when the cross compiler is newer.
-set(CMAKE_CXX_FLAGS_INIT "-fno-tree-loop-vectorize")
+# Debian 12's aarch64-linux-gnu-g++ 12.2 stops with an internal compiler error on one test file at
+# -O3; tests/firmware/vo/CMakeLists.txt turns the loop vectorizer off for that file only, so the
+# firmware and everything else is built as a user's aarch64 build would be.
 include(${CMAKE_CURRENT_LIST_DIR}/CfikLinuxCross.cmake)
