@@ -10,10 +10,13 @@ cfik_add_gtest(cfik_vo_sphere_sphere_test SOURCES sphere_sphere_test.cpp LIBS cf
 # Debian 12's aarch64-linux-gnu-g++ 12.2 stops with an internal compiler error (in
 # vect_transform_reduction, tree-vect-loop.cc:7457) in SphereSphere.SignMatchesSampledMembership
 # at -O3; without the loop vectorizer the file compiles. This file only (until 2026-12-18 the
-# toolchain file turned it off for every file, the firmware included). Remove with GCC >= 13.
+# toolchain file turned it off for every file, the firmware included), and without the shared
+# precompiled header: GCC restores the optimisation options saved in a PCH, so with it the
+# file's own -fno-tree-loop-vectorize has no effect. Remove with GCC >= 13.
 if(CMAKE_SYSTEM_PROCESSOR STREQUAL "aarch64" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU"
    AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  set_source_files_properties(sphere_sphere_test.cpp PROPERTIES COMPILE_OPTIONS -fno-tree-loop-vectorize)
+  set_source_files_properties(sphere_sphere_test.cpp PROPERTIES COMPILE_OPTIONS -fno-tree-loop-vectorize
+                              SKIP_PRECOMPILE_HEADERS ON)
 endif()
 cfik_add_gtest_binary(cfik_vo_static_tests SOURCES static_test.cpp LIBS cfik_firmware)
 cfik_add_gtest_cases(cfik_vo_box_test TARGET cfik_vo_static_tests FILTER SphereBox.*:SphereStatic.*

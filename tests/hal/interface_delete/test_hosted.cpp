@@ -11,6 +11,7 @@
 #include "cfik_hal/can_transport.hpp"
 #include "cfik_hal/clock.hpp"
 #include "cfik_hal/joint_bus.hpp"
+#include "null_bus.hpp"
 
 namespace {
 std::size_t g_sized_deletes = 0;
@@ -37,18 +38,6 @@ namespace {
 
 static_assert(CFIK_HAL_NO_HEAP == 0, "this test is of the hosted build");
 
-class Bus final : public JointBus {
- public:
-  double padding[40] = {};  // a size of its own, larger than JointBus
- protected:
-  Result on_configure(const BusConfig&) override { return Result::ok; }
-  Result on_activate() override { return Result::ok; }
-  Result on_read(std::uint64_t, JointState*) override { return Result::ok; }
-  Result on_write(std::uint64_t, const JointCommand*) override { return Result::ok; }
-  Result on_deactivate() override { return Result::ok; }
-  Result on_cleanup() override { return Result::ok; }
-};
-
 class Transport final : public CanTransport {
  public:
   char padding[300] = {};
@@ -73,7 +62,7 @@ void expect_deleted_with_its_size() {
   EXPECT_GT(sizeof(Derived), sizeof(Interface));
 }
 
-TEST(InterfaceDelete, AJointBusIsFreedWithTheSizeOfItsBackend) { expect_deleted_with_its_size<JointBus, Bus>(); }
+TEST(InterfaceDelete, AJointBusIsFreedWithTheSizeOfItsBackend) { expect_deleted_with_its_size<JointBus, test::NullBus>(); }
 TEST(InterfaceDelete, ACanTransportIsFreedWithTheSizeOfItsBackend) { expect_deleted_with_its_size<CanTransport, Transport>(); }
 TEST(InterfaceDelete, AClockIsFreedWithTheSizeOfItsBackend) { expect_deleted_with_its_size<Clock, Stopwatch>(); }
 

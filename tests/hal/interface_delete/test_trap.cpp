@@ -10,33 +10,26 @@
 #include <new>
 
 #include "cfik_hal/joint_bus.hpp"
+#include "null_bus.hpp"
 
 namespace cfik::hal {
 namespace {
 
-class Bus final : public JointBus {
- protected:
-  Result on_configure(const BusConfig&) override { return Result::ok; }
-  Result on_activate() override { return Result::ok; }
-  Result on_read(std::uint64_t, JointState*) override { return Result::ok; }
-  Result on_write(std::uint64_t, const JointCommand*) override { return Result::ok; }
-  Result on_deactivate() override { return Result::ok; }
-  Result on_cleanup() override { return Result::ok; }
-};
+using test::NullBus;
 
 TEST(InterfaceDeleteDeathTest, DeletingThroughTheInterfaceTraps) {
   GTEST_FLAG_SET(death_test_style, "threadsafe");
   // The test's own heap (on the target nothing would be). The delete runs only in the death
   // test's child; the parent destroys the bus and frees the storage without a delete.
-  void* storage = ::operator new(sizeof(Bus));
-  JointBus* bus = new (storage) Bus;
+  void* storage = ::operator new(sizeof(NullBus));
+  JointBus* bus = new (storage) NullBus;
   EXPECT_DEATH(delete bus, "");
   bus->~JointBus();
   ::operator delete(storage);
 }
 
 TEST(InterfaceDelete, ABusOnTheStackNeedsNoOperatorDelete) {
-  Bus bus;  // the way a heap-free firmware holds it: destroyed, never deleted
+  NullBus bus;  // the way a heap-free firmware holds it: destroyed, never deleted
   EXPECT_EQ(bus.state(), LifecycleState::unconfigured);
 }
 
