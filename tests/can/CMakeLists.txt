@@ -35,10 +35,15 @@ if(CFIK_FUZZ AND NOT CMAKE_CROSSCOMPILING)
       list(APPEND _srcs ${_co_dir}/${s})
     endforeach()
     set(_fuzzer ${CMAKE_CURRENT_BINARY_DIR}/fuzz_csp_master_bin)
+    # A custom command has no header scanning: the headers it includes are listed (before
+    # 2026-12-18 a header change did not rebuild the fuzzer, and a clang-only error in one went
+    # unseen until a clean build).
+    file(GLOB_RECURSE _fuzz_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/hal/include/*.hpp
+         ${_co_dir}/*.hpp)
     add_custom_command(OUTPUT ${_fuzzer}
       COMMAND ${CFIK_CLANGXX} -std=c++17 -O2 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
               -I${PROJECT_SOURCE_DIR}/hal/include -I${_co_dir}/include -I${_co_dir} ${_srcs} -o ${_fuzzer}
-      DEPENDS ${_srcs} COMMENT "clang++ libFuzzer: fuzz_csp_master" VERBATIM)
+      DEPENDS ${_srcs} ${_fuzz_headers} COMMENT "clang++ libFuzzer: fuzz_csp_master" VERBATIM)
     add_custom_target(can_fuzz_csp_master_build ALL DEPENDS ${_fuzzer})
     add_test(NAME can_fuzz_csp_master
              COMMAND ${CMAKE_COMMAND} -DFUZZER=${_fuzzer} -DCORPUS=${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus

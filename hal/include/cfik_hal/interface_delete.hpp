@@ -29,8 +29,13 @@ inline void interface_delete(void* p, std::size_t size) noexcept {
   (void)p;
   (void)size;
   __builtin_trap();
-#else
+#elif defined(__cpp_sized_deallocation)
   ::operator delete(p, size);
+#else
+  // Without sized deallocation (clang before 19 unless -fsized-deallocation) <new> declares no
+  // sized operator delete.
+  (void)size;
+  ::operator delete(p);
 #endif
 }
 

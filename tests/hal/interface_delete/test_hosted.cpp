@@ -54,6 +54,9 @@ class Stopwatch final : public Clock {
 
 template <class Interface, class Derived>
 void expect_deleted_with_its_size() {
+#ifndef __cpp_sized_deallocation
+  GTEST_SKIP() << "no sized deallocation in this compiler's mode: the interface forwards to the unsized delete";
+#endif
   const std::size_t before = g_sized_deletes;
   std::unique_ptr<Interface> p = std::make_unique<Derived>();
   p.reset();
