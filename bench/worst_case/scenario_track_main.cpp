@@ -32,9 +32,10 @@
 namespace {
 
 // The scenario loader's ranges of rate_hz, solver.track_iterations and track_fallback_iterations.
-constexpr double kMinRateHz = 1.0, kMaxRateHz = 10000.0;
-constexpr std::uint64_t kMaxTrackIterations = 1000;
-constexpr std::uint64_t kMaxFallbackIterations = 1000;
+using cfik::cell::kMaxRateHz;
+using cfik::cell::kMinRateHz;
+constexpr auto kMaxTrackIterations = static_cast<std::uint64_t>(cfik::cell::kMaxTrackIterations);
+constexpr auto kMaxFallbackIterations = static_cast<std::uint64_t>(cfik::cell::kMaxTrackFallbackIterations);
 
 int usage(const std::string& why) {
   if (!why.empty()) std::fprintf(stderr, "cfik_scenario_track: %s\n", why.c_str());

@@ -46,7 +46,8 @@ struct Outcome {
 // so 10^6 runs is already days; the rate is the scenario loader's range.
 constexpr std::uint64_t kMaxRuns = 1000000;
 constexpr std::uint64_t kMaxThreads = 1024;
-constexpr double kMinRateHz = 1.0, kMaxRateHz = 10000.0;
+using cfik::cell::kMaxRateHz;
+using cfik::cell::kMinRateHz;
 
 int usage(const std::string& why) {
   if (!why.empty()) std::cerr << "cfik_sweep: " << why << "\n";

@@ -249,7 +249,7 @@ Scenario scenario(const YAML::Node& root) {
   s.name = identifier(need(root, "name", ""), "name");
   if (root["description"]) s.description = text(root["description"], "description");
   s.rate_hz = number(need(root, "rate_hz", ""), "rate_hz");
-  if (!(s.rate_hz >= 1.0 && s.rate_hz <= 10000.0)) fail(root["rate_hz"], "rate_hz", "must be in [1, 10000]");
+  if (!(s.rate_hz >= kMinRateHz && s.rate_hz <= kMaxRateHz)) fail(root["rate_hz"], "rate_hz", "must be in [1, 10000]");
   s.duration_s = number(need(root, "duration_s", ""), "duration_s");
   if (!(s.duration_s > 0.0)) fail(root["duration_s"], "duration_s", "must be > 0");
   if (YAML::Node p = root["solver"]) {
@@ -262,9 +262,10 @@ Scenario scenario(const YAML::Node& root) {
     if (!(s.tau_s > 0)) fail(p["tau_s"], "solver.tau_s", "must be > 0");
     if (!(s.gamma > 0)) fail(p["gamma"], "solver.gamma", "must be > 0");
     if (!(s.margin_m >= 0 && s.margin_m <= 1)) fail(p["margin_m"], "solver.margin_m", "must be in [0, 1] m");
-    if (p["track_iterations"]) s.track_iterations = integer(p["track_iterations"], "solver.track_iterations", 1, 1000);
+    if (p["track_iterations"]) s.track_iterations = integer(p["track_iterations"], "solver.track_iterations", 1, kMaxTrackIterations);
     if (p["track_fallback_iterations"]) {
-      s.track_fallback_iterations = integer(p["track_fallback_iterations"], "solver.track_fallback_iterations", 0, 1000);
+      s.track_fallback_iterations = integer(p["track_fallback_iterations"], "solver.track_fallback_iterations", 0,
+                                            kMaxTrackFallbackIterations);
     }
     if (YAML::Node w = p["track_warm_start"]) {
       const std::string v = text(w, "solver.track_warm_start");

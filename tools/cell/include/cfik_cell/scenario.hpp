@@ -96,6 +96,12 @@ struct SweepSpec {
   Range arm_time_scale{0.8, 1.25}, arm_shift_s{-1.0, 1.0};
 };
 
+/// The ranges the loader accepts for rate_hz and the solver budgets; the programs that override
+/// them on the command line (cfik_sweep --rate, cfik_scenario_track) check the same ranges.
+inline constexpr double kMinRateHz = 1.0, kMaxRateHz = 10000.0;
+inline constexpr int kMaxTrackIterations = 1000;          ///< solver.track_iterations: 1 to this
+inline constexpr int kMaxTrackFallbackIterations = 1000;  ///< solver.track_fallback_iterations: 0 to this
+
 struct Scenario {
   std::string name;
   std::string description;
