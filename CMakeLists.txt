@@ -24,6 +24,7 @@ option(CFIK_ORACLE_TESTS "Build the kinematics value oracles (plain DH, KDL, fin
 option(CFIK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CFIK_WITH_KDL "Use orocos KDL as a test oracle and benchmark peer (never in firmware)" ON)
 
+include(CfikSubdirectories)
 include(CfikWarnings)
 include(CfikSanitizers)
 include(CfikTesting)

@@ -1,6 +1,2 @@
-file(GLOB _cfik_subdirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
-foreach(_d IN LISTS _cfik_subdirs)
-  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${_d} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_d}/CMakeLists.txt)
-    add_subdirectory(${_d})
-  endif()
-endforeach()
+# Tests of the tools, one sub-folder per tool; each owns its targets.
+cfik_add_subdirectories()
