@@ -23,6 +23,7 @@
 
 #include "cases.hpp"
 #include "cfik_args/parse_number.hpp"
+#include "cfik_args/split_commas.hpp"
 #include "cfik_peer.hpp"
 #include "kdl_peers.hpp"
 
@@ -44,11 +45,8 @@ struct Options {
 };
 
 bool listed(const std::string& list, const char* name) {
-  std::size_t pos = 0;
-  while (pos <= list.size()) {
-    const std::size_t end = std::min(list.find(',', pos), list.size());
-    if (list.compare(pos, end - pos, name) == 0) return true;
-    pos = end + 1;
+  for (const std::string& item : cfik::args::split_commas(list)) {
+    if (item == name) return true;
   }
   return false;
 }
@@ -189,14 +187,10 @@ template <std::size_t K>
 std::string check_list(const std::string& option, const std::string& list, const char* const (&names)[K]) {
   std::string valid;
   for (const char* n : names) valid += (valid.empty() ? "" : ", ") + std::string(n);
-  std::size_t pos = 0;
-  while (pos <= list.size()) {
-    const std::size_t end = std::min(list.find(',', pos), list.size());
-    const std::string item = list.substr(pos, end - pos);
+  for (const std::string& item : cfik::args::split_commas(list)) {
     bool known = false;
     for (const char* n : names) known = known || item == n;
     if (!known) return "unknown name '" + item + "' in " + option + " '" + list + "' (valid: " + valid + ")";
-    pos = end + 1;
   }
   return {};
 }

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "cfik_args/parse_number.hpp"
+#include "cfik_args/split_commas.hpp"
 #include "cfik_bus_config/bus_config.hpp"
 #include "cfik_hal/canopen/units.hpp"
 
@@ -12,17 +13,7 @@ namespace cfik::drive_sim {
 
 namespace {
 
-// Comma-separated fields; empty fields are kept (so "1,,2" and "1,2," are refused).
-std::vector<std::string> split_commas(const std::string& s) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  for (;;) {
-    const auto comma = s.find(',', start);
-    out.push_back(s.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (comma == std::string::npos) return out;
-    start = comma + 1;
-  }
-}
+using cfik::args::split_commas;
 
 bool parse_int32(const std::string& s, std::int32_t* v) {
   const bool neg = !s.empty() && s[0] == '-';
