@@ -97,6 +97,7 @@ class CliTest(unittest.TestCase):
             ("--runs", "0"), ("--runs", "-1"), ("--runs", "5x"), ("--runs", "1000001"), ("--runs", ""),
             ("--seed", "-1"), ("--seed", "1.5"), ("--seed", "18446744073709551616"), ("--seed", "010"),
             ("--rate", "0"), ("--rate", "nan"), ("--rate", "5%"), ("--rate", "10001"), ("--rate", " 50"),
+            ("--rate", "010"), ("--rate", "0x10"), ("--rate", "inf"),
             ("--threads", "0"), ("--threads", "abc"), ("--threads", "1025"),
             ("--report-run", "2"), ("--report-run", "-1"), ("--report-run", "1e0"),
             ("--out", ""),

@@ -3,7 +3,7 @@
 // of read as 0, as a prefix or modulo 2^64 (what atof / atol / strtoull do). Not real-time code.
 #pragma once
 
-#include <cctype>
+#include <cstddef>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
@@ -12,9 +12,38 @@
 
 namespace cfik::args {
 
-/// A finite decimal floating-point number, the whole of s; false (v unchanged) otherwise.
+/// True if s is a plain decimal number: an optional sign, digits with at most one point (at
+/// least one digit, and no leading zero before another digit, so "010" is refused like
+/// parse_decimal does), and an optional exponent e[+-]digits. strtod alone also takes hex
+/// ("0x10" = 16), "inf", "nan" and leading spaces, none of which a user means as a rate.
+inline bool is_decimal_number(const std::string& s) {
+  std::size_t i = 0;
+  const std::size_t n = s.size();
+  auto digit = [&](std::size_t k) { return k < n && s[k] >= '0' && s[k] <= '9'; };
+  if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
+  const std::size_t int_begin = i;
+  while (digit(i)) ++i;
+  const std::size_t int_digits = i - int_begin;
+  if (int_digits > 1 && s[int_begin] == '0') return false;
+  std::size_t frac_digits = 0;
+  if (i < n && s[i] == '.') {
+    ++i;
+    while (digit(i)) ++i, ++frac_digits;
+  }
+  if (int_digits + frac_digits == 0) return false;
+  if (i < n && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
+    if (!digit(i)) return false;
+    while (digit(i)) ++i;
+  }
+  return i == n;
+}
+
+/// A finite decimal floating-point number, the whole of s (is_decimal_number); false (v
+/// unchanged) otherwise, and for a value beyond the range of double.
 inline bool parse_finite(const std::string& s, double* v) {
-  if (s.empty() || std::isspace(static_cast<unsigned char>(s[0]))) return false;
+  if (!is_decimal_number(s)) return false;
   errno = 0;
   char* end = nullptr;
   const double x = std::strtod(s.c_str(), &end);
