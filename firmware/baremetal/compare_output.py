@@ -45,22 +45,33 @@ def non_finite(tok):
         return False
 
 
+def tolerance(text):
+    """A finite tolerance >= 0: nan would pass every number (d > nan is false), inf any."""
+    try:
+        t = float(text)
+    except ValueError:
+        t = math.nan
+    if not (math.isfinite(t) and t >= 0.0):
+        raise ValueError(f"{text!r} is not a finite number >= 0")
+    return t
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("reference")
     ap.add_argument("candidate")
-    ap.add_argument("--tol", type=float, default=1e-11)
+    ap.add_argument("--tol", type=tolerance, default=1e-11)
     ap.add_argument("--key-tol", action="append", default=[], metavar="KEY=TOL")
     args = ap.parse_args()
     key_tol = {}
     for kv in args.key_tol:
         k, sep, t = kv.partition("=")
         try:
-            key_tol[k] = float(t)
+            key_tol[k] = tolerance(t)
         except ValueError:
             sep = ""
         if not sep or not k:
-            ap.error(f"--key-tol {kv!r}: expected KEY=TOL")
+            ap.error(f"--key-tol {kv!r}: expected KEY=TOL, TOL a finite number >= 0")
 
     try:
         ref, got = read(args.reference), read(args.candidate)

@@ -110,6 +110,14 @@ class CompareOutput(unittest.TestCase):
         self.assertAgree(REFERENCE, moved, "--tol", "1e-9")
         self.assertAgree(REFERENCE, moved, "--key-tol", "X_BE=1e-9")
 
+    def test_tolerance_that_is_not_finite_and_non_negative_is_a_usage_error(self):
+        # A nan tolerance would pass any difference (d > nan is false).
+        moved = REFERENCE.replace("0.123456789012", "1.123456789012")
+        for bad in ("nan", "inf", "-1e-9", "x"):
+            for args in (("--tol", bad), ("--key-tol", "X_BE=" + bad)):
+                r = self.compare(REFERENCE, moved, *args)
+                self.assertEqual(r.returncode, 2, f"{args}: {r.stdout}{r.stderr}")
+
     def test_missing_file_is_a_usage_error(self):
         ref = self.write("ref.txt", REFERENCE)
         r = subprocess.run([sys.executable, SCRIPT, ref, os.path.join(self.tmp.name, "none.txt")],
