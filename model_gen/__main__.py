@@ -13,9 +13,21 @@ from .errors import ModelError
 def _generate(args):
     from . import emit, model
 
+    # Every file is read, checked and rendered before any header is written: a bad file leaves
+    # the output directory as it was.
+    models = []
     for path in args.model:
         m = model.load(path)
-        out = emit.write(m, args.output)
+        if args.expect_name is not None and m.name != args.expect_name:
+            raise ModelError(path, None, "name", f"'{m.name}', but this build expects '{args.expect_name}' "
+                             f"(the file's name): its header would replace {m.name}.hpp")
+        for other in models:
+            if other.name == m.name:
+                raise ModelError(path, None, "name", f"'{m.name}' is also the name of {other.path}: both would write {m.name}.hpp")
+        models.append(m)
+    rendered = [(m, emit.render(m)) for m in models]
+    for m, text in rendered:
+        out = emit.write_text(m, text, args.output)
         if args.verbose:
             print(out)
     return 0
@@ -35,6 +47,8 @@ def main(argv=None):
     gen = sub.add_parser("generate", help="validate model files and write one C++ header per model")
     gen.add_argument("model", nargs="+", help="model file(s) (YAML)")
     gen.add_argument("-o", "--output", required=True, help="output directory; writes DIR/<name>.hpp")
+    gen.add_argument("--expect-name", metavar="NAME",
+                     help="refuse a model whose name is not NAME (the build passes the file's stem)")
     gen.add_argument("-v", "--verbose", action="store_true")
     gen.set_defaults(func=_generate)
     imp = sub.add_parser("import-urdf", help="write a model file (convention: chain) from a URDF chain")

@@ -5,6 +5,7 @@ import os
 import jinja2
 
 from . import __version__, chain
+from .errors import ModelError
 from .linalg import mat_vec
 from .symbolic import Emitter, Poly, literal
 
@@ -141,11 +142,20 @@ def render(model):
 
 
 def write(model, out_dir):
-    os.makedirs(out_dir, exist_ok=True)
+    """Renders and writes DIR/<name>.hpp; raises ModelError when it cannot be written."""
+    return write_text(model, render(model), out_dir)
+
+
+def write_text(model, text, out_dir):
+    """Writes the rendered `text` as DIR/<name>.hpp (through a temporary file, so a reader
+    never sees half a header); raises ModelError when it cannot be written."""
     path = os.path.join(out_dir, f"{model.name}.hpp")
-    text = render(model)
     tmp = path + ".tmp"
-    with open(tmp, "w", encoding="utf-8") as f:
-        f.write(text)
-    os.replace(tmp, path)
+    try:
+        os.makedirs(out_dir, exist_ok=True)
+        with open(tmp, "w", encoding="utf-8") as f:
+            f.write(text)
+        os.replace(tmp, path)
+    except OSError as exc:
+        raise ModelError(out_dir, None, "output", f"cannot write {path}: {exc.strerror or exc}") from None
     return path

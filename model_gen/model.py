@@ -11,7 +11,16 @@ from .errors import ModelError
 
 CONVENTIONS = ("standard", "modified", "chain")
 KINDS = ("arm", "body")
-_IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+# \Z, not $: "$" also matches before a final newline, which would then reach the header.
+_IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*\Z")
+# The model's name is a bare namespace (the other names get prefixes such as k_ or spheres_):
+# lower case, so that it can meet none of the header's own type names (Chain, Frames,
+# JointVector, the template parameter S, ...) and no upper-case macro (NULL, __LINE__).
+_MODEL_NAME = re.compile(r"^[a-z][a-z0-9_]*\Z")
+# Lower-case names that are macros in C/C++ headers or in GCC's GNU modes.
+_LOWER_CASE_MACROS = frozenset(
+    "assert errno stdin stdout stderr offsetof setjmp va_arg va_copy va_end va_start linux unix i386".split()
+)
 # Identifiers become C++ names: none may be a keyword. The model's name is its namespace, which
 # holds these namespaces of its own.
 _CPP_KEYWORDS = frozenset(
@@ -31,6 +40,12 @@ _MAX_MAGNITUDE = 1e6
 # one would continue a // comment onto the next line of the header).
 _BAD_TEXT = re.compile(r"[\x00-\x08\x0b-\x1f\x7f\\]")
 _PI_EXPR = re.compile(r"^\s*([+-]?)\s*(?:(\d+(?:\.\d+)?)\s*\*\s*)?pi\s*(?:/\s*(\d+(?:\.\d+)?))?\s*$")
+
+
+def _is_identifier(s):
+    # A leading _ or a __ anywhere is reserved to the implementation in C++ (and the header
+    # prefixes names with k_, so a leading _ would make a __).
+    return bool(_IDENT.match(s)) and s not in _CPP_KEYWORDS and not s.startswith("_") and "__" not in s
 
 
 @dataclass
@@ -153,21 +168,23 @@ class _Reader:
     def text(self, node, multiline=False):
         if not isinstance(node.value, str):
             self.fail(node, "expected text")
-        bad = _BAD_TEXT.search(node.value) or (not multiline and "\n" in node.value.strip())
+        # Not stripped first: a leading or trailing line break would end a // comment or a
+        # string literal in the header just as one in the middle does.
+        bad = _BAD_TEXT.search(node.value) or (not multiline and "\n" in node.value)
         if bad:
             self.fail(node, "text must not contain backslashes or control characters" + ("" if multiline else " or line breaks"))
         return node.value
 
     def name(self, node, key):
         """A mapping key that becomes a C++ name (a set, tool or point)."""
-        if not isinstance(key, str) or not _IDENT.match(key) or key in _CPP_KEYWORDS:
-            self.fail(node, f"'{key}' is not a C++ identifier (or is a keyword)")
+        if not isinstance(key, str) or not _is_identifier(key):
+            self.fail(node, f"{key!r} is not a C++ identifier (or is a keyword, or reserved: a leading _ or a __)")
         return key
 
     def ident(self, node):
         s = self.text(node)
-        if not _IDENT.match(s) or s in _CPP_KEYWORDS:
-            self.fail(node, f"'{s}' is not a C++ identifier (or is a keyword)")
+        if not _is_identifier(s):
+            self.fail(node, f"{s!r} is not a C++ identifier (or is a keyword, or reserved: a leading _ or a __)")
         return s
 
     def number(self, node, angle=False):
@@ -241,7 +258,9 @@ def _joint(r, node, convention):
             r.fail(axis_node, "joint axis is zero")
         if abs(norm - 1.0) > 1e-6:
             r.fail(axis_node, f"joint axis must be a unit vector (norm {norm})")
-        j.axis = axis
+        # Within 1e-6 of unit length (what six printed decimals give): made exactly unit, so
+        # that the joint rotations stay orthonormal.
+        j.axis = [x / norm for x in axis]
     return j
 
 
@@ -313,8 +332,10 @@ def load(path):
     r.mapping(root)
     name_node = r.get(root, "name")
     name = r.ident(name_node)
-    if name in _RESERVED_MODEL_NAMES or name.startswith("spheres_"):
-        r.fail(name_node, f"'{name}' is reserved (a namespace the generated header uses)")
+    if not _MODEL_NAME.match(name):
+        r.fail(name_node, f"'{name}' must be lower case: a-z, then a-z, 0-9 or _ (it is a namespace beside the header's own names)")
+    if name in _RESERVED_MODEL_NAMES or name.startswith("spheres_") or name in _LOWER_CASE_MACROS:
+        r.fail(name_node, f"'{name}' is reserved (a namespace the generated header uses, or a C/C++ macro)")
     kind_node = r.get(root, "kind")
     kind = r.text(kind_node)
     if kind not in KINDS:

@@ -6,6 +6,7 @@ the tool. Sphere collision geometry on the chain's links becomes the sphere set
 `urdf_collision`. The output is YAML that `generate` reads like any hand-written model.
 """
 
+import json
 import math
 import xml.etree.ElementTree as ET
 
@@ -21,6 +22,24 @@ def _floats(text, n, path, what):
     if len(vals) != n or not all(math.isfinite(v) for v in vals):
         raise ModelError(path, None, what, f"expected {n} finite numbers, got '{text}'")
     return vals
+
+
+def _float(text, path, what, default=None):
+    if text is None and default is not None:
+        return default
+    try:
+        v = float(text)
+    except (TypeError, ValueError):
+        raise ModelError(path, None, what, f"expected a number, got {text!r}") from None
+    if not math.isfinite(v):
+        raise ModelError(path, None, what, f"expected a finite number, got {text!r}")
+    return v
+
+
+def _q(text):
+    """A YAML double-quoted string (JSON's is one): any URDF name stays one value, and
+    `generate` then says whether it is a valid name."""
+    return json.dumps(str(text))
 
 
 def _origin(elem, path, what):
@@ -45,12 +64,16 @@ def _chain(root_el, root, tip, path):
             raise ModelError(path, None, what, f"no link named '{name}'")
     chain = []
     link = tip
+    seen = {tip}
     while link != root:
         j = by_child.get(link)
         if j is None:
             raise ModelError(path, None, "--root", f"'{root}' is not an ancestor of '{tip}'")
         chain.append(j)
         link = j.find("parent").get("link")
+        if link in seen:
+            raise ModelError(path, None, "urdf", f"the joints form a cycle through link '{link}'")
+        seen.add(link)
     chain.reverse()
     return chain
 
@@ -90,6 +113,8 @@ def import_chain(urdf_path, root, tip, out_path, name=None):
             pending = pending * origin
             link_frame[child] = (len(joints), pending)
             continue
+        if j.find("mimic") is not None:
+            raise ModelError(urdf_path, None, f"joint {jname}", "<mimic> joints are not supported (it would become an independent joint)")
         if jtype not in ("revolute", "continuous"):
             raise ModelError(urdf_path, None, f"joint {jname}", f"type '{jtype}' is not supported (revolute, continuous, fixed)")
         axis_el = j.find("axis")
@@ -104,13 +129,14 @@ def import_chain(urdf_path, root, tip, out_path, name=None):
         if jtype == "continuous":
             lo, hi = -math.pi, math.pi
         else:
-            lo = float(limit.get("lower", "nan"))
-            hi = float(limit.get("upper", "nan"))
-            if not (math.isfinite(lo) and math.isfinite(hi)):
+            if limit.get("lower") is None or limit.get("upper") is None:
                 raise ModelError(urdf_path, None, f"joint {jname}.limit", "lower and upper are required")
+            lo = _float(limit.get("lower"), urdf_path, f"joint {jname}.limit.lower")
+            hi = _float(limit.get("upper"), urdf_path, f"joint {jname}.limit.upper")
+        vmax = _float(limit.get("velocity"), urdf_path, f"joint {jname}.limit.velocity")
         full = pending * origin
         pending = Transform()
-        joints.append((jname, full, axis, lo, hi, float(limit.get("velocity")), jtype))
+        joints.append((jname, full, axis, lo, hi, vmax, jtype))
         link_frame[child] = (len(joints), Transform())
 
     spheres = []
@@ -123,29 +149,30 @@ def import_chain(urdf_path, root, tip, out_path, name=None):
             if sph is None:
                 continue
             c = (x_fl * _origin(col, urdf_path, f"link {l.get('name')}.collision")).p
-            spheres.append((f"{l.get('name')}_{i}", frame, c, float(sph.get("radius"))))
+            radius = _float(sph.get("radius"), urdf_path, f"link {l.get('name')}.collision.sphere.radius")
+            spheres.append((f"{l.get('name')}_{i}", frame, c, radius))
 
     lines = [
         f"# Imported by 'python3 -m model_gen import-urdf' from {urdf_path}",
         f"# chain: {root} -> {tip}. Edit freely; add sphere sets that cover the links.",
-        f"name: {name}",
+        f"name: {_q(name)}",
         "kind: arm",
         "convention: chain",
-        f"description: \"{name}, imported from a URDF ({root} -> {tip})\"",
+        f"description: {_q(f'{name}, imported from a URDF ({root} -> {tip})')}",
         "sources:",
-        f"  URDF: \"{urdf_path}\"",
+        f"  URDF: {_q(urdf_path)}",
         "joints:",
     ]
     for jname, full, axis, lo, hi, vmax, jtype in joints:
         rpy = matrix_to_rpy(full.r)
-        lines.append(f"  - name: {jname}")
+        lines.append(f"  - name: {_q(jname)}")
         lines.append(f"    origin: {{xyz: {_vec(full.p)}, rpy: {_vec(rpy)}}}")
         lines.append(f"    axis: {_vec(axis)}")
         lines.append(f"    min: {_fmt(lo)}")
         lines.append(f"    max: {_fmt(hi)}")
         lines.append(f"    vmax: {_fmt(vmax)}")
         note = " (continuous joint: limited to [-pi, pi])" if jtype == "continuous" else ""
-        lines.append(f"    source: \"URDF joint {jname}{note}\"")
+        lines.append(f"    source: {_q(f'URDF joint {jname}{note}')}")
     lines.append("tools:")
     lines.append(f"  tip: {{xyz: {_vec(pending.p)}, rpy: {_vec(matrix_to_rpy(pending.r))}}}")
     lines.append("tool: tip")
@@ -155,13 +182,16 @@ def import_chain(urdf_path, root, tip, out_path, name=None):
         lines.append("    source: \"URDF <collision> spheres\"")
         lines.append("    spheres:")
         for sname, frame, c, r in spheres:
-            lines.append(f"      - {{name: {sname}, link: {frame}, centre: {_vec(c)}, radius: {_fmt(r)}}}")
+            lines.append(f"      - {{name: {_q(sname)}, link: {frame}, centre: {_vec(c)}, radius: {_fmt(r)}}}")
     else:
         lines.append("  # The URDF has no sphere collision geometry: this one sphere at the last link's")
         lines.append("  # origin is a placeholder, NOT a cover of the arm. Replace it before avoidance.")
         lines.append("  placeholder:")
         lines.append("    spheres:")
         lines.append(f"      - {{name: tip, link: {len(joints)}, centre: [0, 0, 0], radius: 0.05}}")
-    with open(out_path, "w", encoding="utf-8") as f:
-        f.write("\n".join(lines) + "\n")
+    try:
+        with open(out_path, "w", encoding="utf-8") as f:
+            f.write("\n".join(lines) + "\n")
+    except OSError as exc:
+        raise ModelError(out_path, None, "output", f"cannot write: {exc.strerror or exc}") from None
     return out_path

@@ -374,6 +374,123 @@ class InputHardening(_GeneratorCase):
         )
         self.assert_model_error(body, "frame", 3, "line breaks")
 
+    def test_line_breaks_at_either_end_of_a_name_or_text(self):
+        # "$" matched before a final newline and the text check stripped first: all of these
+        # used to pass and wrote a raw line break into a // comment or a string literal.
+        cases = [
+            ('name: tiny\n', 'name: "tiny\\n"\n', "name"),
+            ("  - name: j1\n", '  - name: "j1\\n"\n', "joints[0].name"),
+            ("  elbow: {link", '  "elbow\\n": {link', "points.elbow\\n"),
+        ]
+        for old, new, field in cases:
+            with self.subTest(field=field):
+                text = replace_once(VALID, old, new)
+                line = line_of(text, new.strip()[:8])
+                self.assert_model_error(text, field, line)
+        for frame in ('"\\n#error injected"', '"H\\n"', '"\\nH"'):
+            with self.subTest(frame=frame):
+                body = f"name: blob\nkind: body\nframe: {frame}\nsphere_sets:\n  all:\n    spheres:\n      - {{centre: [0, 0, 0], radius: 0.1}}\n"
+                self.assert_model_error(body, "frame", 3, "line breaks")
+
+    def test_model_names_that_would_meet_the_headers_own_names(self):
+        # S is the header's template parameter, Frames / JointVector its types, __LINE__ and
+        # linux macros; every name inside the header is prefixed (k_, spheres_) but this one.
+        for name in ("S", "Frames", "JointVector", "Tiny", "__LINE__", "linux", "errno", "_tiny", "ti__ny"):
+            with self.subTest(name=name):
+                text = replace_once(VALID, "name: tiny\n", f"name: {name}\n")
+                self.assert_model_error(text, "name", 1)
+
+    def test_reserved_identifiers_elsewhere(self):
+        for old, new, field in (("  elbow: {link", "  _Elbow: {link", "points._Elbow"),
+                                ("  elbow: {link", "  el__bow: {link", "points.el__bow"),
+                                ("  - name: j1\n", "  - name: __j1\n", "joints[0].name")):
+            with self.subTest(new=new):
+                text = replace_once(VALID, old, new)
+                self.assert_model_error(text, field, line_of(text, new.strip()[:6]))
+
+    def test_yaml_1_1_number_forms(self):
+        # PyYAML read these as 8.0, 90.0, 31, 1000 and 0.0; a model file means none of them.
+        for value in ("010", "1:30", "0x1F", "0b101", "1_000", "1e-400", "1.5e-400"):
+            with self.subTest(value=value):
+                text = replace_once(VALID, "    d: 0.2\n", f"    d: {value}\n")
+                self.assert_model_error(text, "joints[0].d", line_of(text, f"d: {value}"))
+
+    def test_plain_decimals_still_read(self):
+        for value, expected in (("0.2", 0.2), ("2e-1", 0.2), ("+0.2", 0.2), (".2", 0.2), ("0", 0.0), ("-0.0", 0.0)):
+            with self.subTest(value=value):
+                text = replace_once(VALID, "    d: 0.2\n", f"    d: {value}\n")
+                path, proc = self.generate(text)
+                self.assertEqual(proc.returncode, 0, proc.stderr)
+
+    def test_tags_on_lists_and_mappings(self):
+        text = replace_once(VALID, "tools:\n", "tools: !foo\n")
+        self.assert_model_error(text, "tools", line_of(text, "tools: !foo"), "tags")
+        text = replace_once(VALID, "joints:\n", "joints: !!python/object/apply:os.system\n")
+        self.assert_model_error(text, "joints", line_of(text, "joints: !!"), "tags")
+
+    def test_alias_expansion_is_bounded(self):
+        # 829 bytes that expand to 10^7 values took 94 s and 2 GB before the limit.
+        levels = ["a0: &a0 [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]"]
+        for k in range(1, 7):
+            levels.append(f"a{k}: &a{k} [" + ", ".join([f"*a{k - 1}"] * 10) + "]")
+        text = VALID + "x_bomb:\n" + "\n".join("  " + l for l in levels) + "\n"
+        path, proc = self.generate(text)
+        self.assertEqual(proc.returncode, 2, proc.stderr)
+        self.assertRegex(proc.stderr.strip(), rf"^model_gen: error: {re.escape(path)}:\d+: x_bomb\.a\d.*: more than 100000 values")
+        self.assertFalse(os.path.isdir(self.out) and os.listdir(self.out))
+
+    def test_not_utf8(self):
+        path = os.path.join(self.tmp, "latin1.yaml")
+        with open(path, "wb") as f:
+            f.write(VALID.encode("utf-8") + b"# caf\xe9\n")
+        proc = self.run_model_gen("generate", path, "-o", self.out)
+        self.assertEqual(proc.returncode, 2, proc.stderr)
+        self.assertRegex(proc.stderr.strip(), rf"^model_gen: error: {re.escape(path)}: file: not UTF-8")
+
+    def test_output_that_is_a_file(self):
+        path = self.write("tiny.yaml", VALID)
+        blocker = self.write("blocker", "")
+        proc = self.run_model_gen("generate", path, "-o", blocker)
+        self.assertEqual(proc.returncode, 2, proc.stderr)
+        self.assertIn("cannot write", proc.stderr)
+
+    def test_two_models_with_one_name_write_nothing(self):
+        a = self.write("a.yaml", VALID)
+        b = self.write("b.yaml", VALID)
+        proc = self.run_model_gen("generate", a, b, "-o", self.out)
+        self.assertEqual(proc.returncode, 2, proc.stderr)
+        self.assertIn("also the name of", proc.stderr)
+        self.assertFalse(os.path.isdir(self.out) and os.listdir(self.out))
+
+    def test_a_bad_second_file_writes_no_header(self):
+        a = self.write("a.yaml", VALID)
+        b = self.write("b.yaml", replace_once(VALID_CHAIN, "    vmax: 1\n", "    vmax: -1\n"))
+        proc = self.run_model_gen("generate", a, b, "-o", self.out)
+        self.assertEqual(proc.returncode, 2, proc.stderr)
+        self.assertFalse(os.path.isdir(self.out) and os.listdir(self.out))
+
+    def test_expect_name(self):
+        # The build passes the file's stem: a copied iiwa7.yaml that keeps "name: iiwa7" must not
+        # replace iiwa7.hpp.
+        path = self.write("my_arm.yaml", VALID)
+        proc = self.run_model_gen("generate", path, "--expect-name", "my_arm", "-o", self.out)
+        self.assertEqual(proc.returncode, 2, proc.stderr)
+        self.assertIn("expects 'my_arm'", proc.stderr)
+        self.assertFalse(os.path.isdir(self.out) and os.listdir(self.out))
+        proc = self.run_model_gen("generate", path, "--expect-name", "tiny", "-o", self.out)
+        self.assertEqual(proc.returncode, 0, proc.stderr)
+
+    def test_chain_axis_is_made_unit(self):
+        # Six decimals are within the 1e-6 tolerance; the header then holds the unit vector.
+        text = replace_once(VALID_CHAIN, "axis: [0, 0, 1]", "axis: [0, 0.707107, 0.707107]")
+        path, proc = self.generate(text, "tiny_chain.yaml")
+        self.assertEqual(proc.returncode, 0, proc.stderr)
+        from model_gen import model
+
+        axis = model.load(path).joints[0].axis
+        self.assertAlmostEqual(sum(x * x for x in axis), 1.0, places=15)
+        self.assertEqual(axis[1], axis[2])
+
     def test_points_on_a_body(self):
         body = textwrap.dedent(
             """\
@@ -423,6 +540,58 @@ class ImportUrdfErrors(_GeneratorCase):
 
     def test_prismatic_joint(self):
         self.assert_urdf_error("base", "l3", "joint slide", "prismatic")
+
+    def assert_bad_urdf(self, urdf_text, field, *words):
+        urdf = self.write("bad.urdf", urdf_text)
+        out = os.path.join(self.tmp, "bad.yaml")
+        proc = self.run_model_gen("import-urdf", urdf, "--root", "base", "--tip", "l2", "-o", out)
+        self.assertEqual(proc.returncode, 2, proc.stderr)
+        self.assertRegex(proc.stderr.strip(), rf"^model_gen: error: {re.escape(urdf)}: {re.escape(field)}: \S")
+        for w in words:
+            self.assertIn(w, proc.stderr)
+        self.assertFalse(os.path.exists(out))
+
+    def test_values_that_are_not_numbers(self):
+        # These raised ValueError / TypeError (a traceback) before.
+        self.assert_bad_urdf(URDF.replace('lower="-1" upper="1" velocity="1"', 'lower="abc" upper="1" velocity="1"', 1),
+                             "joint j1.limit.lower", "abc")
+        self.assert_bad_urdf(URDF.replace('lower="-1" upper="1" velocity="1"', 'lower="-1" upper="1" velocity="fast"', 1),
+                             "joint j1.limit.velocity", "fast")
+        sphere = '<link name="l1"><collision><geometry><sphere RADIUS/></geometry></collision></link>'
+        for attr, shown in (("", "None"), ('radius="big"', "big")):
+            self.assert_bad_urdf(URDF.replace('<link name="l1"/>', sphere.replace("RADIUS", attr)),
+                                 "link l1.collision.sphere.radius", shown)
+
+    def test_mimic_joint(self):
+        self.assert_bad_urdf(URDF.replace('<axis xyz="0 1 0"/>', '<axis xyz="0 1 0"/><mimic joint="j1"/>'),
+                             "joint j2", "mimic")
+
+    def test_cycle(self):
+        # l1 -> l2 -> l1: looped forever before.
+        cyc = URDF.replace('<parent link="base"/><child link="l1"/>', '<parent link="l2"/><child link="l1"/>')
+        urdf = self.write("cycle.urdf", cyc)
+        out = os.path.join(self.tmp, "cycle.yaml")
+        proc = self.run_model_gen("import-urdf", urdf, "--root", "base", "--tip", "l2", "-o", out)
+        self.assertEqual(proc.returncode, 2, proc.stderr)
+        self.assertIn("cycle", proc.stderr)
+
+    def test_output_into_a_missing_directory(self):
+        urdf = self.write("two_link.urdf", URDF)
+        out = os.path.join(self.tmp, "no", "such", "dir.yaml")
+        proc = self.run_model_gen("import-urdf", urdf, "--root", "base", "--tip", "l2", "-o", out)
+        self.assertEqual(proc.returncode, 2, proc.stderr)
+        self.assertIn("cannot write", proc.stderr)
+
+    def test_names_stay_one_yaml_value(self):
+        # An unquoted "j1 #x" became "j1" (the rest a YAML comment); quoted, generate sees the
+        # whole name and refuses it.
+        urdf = self.write("hash.urdf", URDF.replace('name="j1"', 'name="j1 #x"'))
+        out = os.path.join(self.tmp, "hash.yaml")
+        proc = self.run_model_gen("import-urdf", urdf, "--root", "base", "--tip", "l2", "-o", out)
+        self.assertEqual(proc.returncode, 0, proc.stderr)
+        gen = self.run_model_gen("generate", out, "-o", self.out)
+        self.assertEqual(gen.returncode, 2, gen.stderr)
+        self.assertIn("j1 #x", gen.stderr)
 
     def test_small_numbers_round_trip(self):
         # 5e-05 is text to a YAML 1.1 reader: the importer writes 5.0e-05.

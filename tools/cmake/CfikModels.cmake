@@ -16,7 +16,8 @@ function(cfik_generate_models target)
     add_custom_command(
       OUTPUT "${_out}"
       COMMAND ${CMAKE_COMMAND} -E env "PYTHONPATH=${_pkg_parent}" "PYTHONDONTWRITEBYTECODE=1"
-              ${Python3_EXECUTABLE} -m model_gen generate "${_model}" -o "${G_OUTPUT_DIR}/cfik/model"
+              ${Python3_EXECUTABLE} -m model_gen generate "${_model}" --expect-name "${_name}"
+              -o "${G_OUTPUT_DIR}/cfik/model"
       DEPENDS "${_model}" ${_gen_sources}
       COMMENT "model_gen: ${_name}.hpp"
       VERBATIM)
