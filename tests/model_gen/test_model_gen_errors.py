@@ -541,10 +541,14 @@ class ImportUrdfErrors(_GeneratorCase):
     def test_prismatic_joint(self):
         self.assert_urdf_error("base", "l3", "joint slide", "prismatic")
 
+    def import_text(self, urdf_text, stem, out=None):
+        """import-urdf of `urdf_text` (base -> l2) into `out` (default TMP/<stem>.yaml)."""
+        urdf = self.write(f"{stem}.urdf", urdf_text)
+        out = out or os.path.join(self.tmp, f"{stem}.yaml")
+        return urdf, out, self.run_model_gen("import-urdf", urdf, "--root", "base", "--tip", "l2", "-o", out)
+
     def assert_bad_urdf(self, urdf_text, field, *words):
-        urdf = self.write("bad.urdf", urdf_text)
-        out = os.path.join(self.tmp, "bad.yaml")
-        proc = self.run_model_gen("import-urdf", urdf, "--root", "base", "--tip", "l2", "-o", out)
+        urdf, out, proc = self.import_text(urdf_text, "bad")
         self.assertEqual(proc.returncode, 2, proc.stderr)
         self.assertRegex(proc.stderr.strip(), rf"^model_gen: error: {re.escape(urdf)}: {re.escape(field)}: \S")
         for w in words:
@@ -569,25 +573,19 @@ class ImportUrdfErrors(_GeneratorCase):
     def test_cycle(self):
         # l1 -> l2 -> l1: looped forever before.
         cyc = URDF.replace('<parent link="base"/><child link="l1"/>', '<parent link="l2"/><child link="l1"/>')
-        urdf = self.write("cycle.urdf", cyc)
-        out = os.path.join(self.tmp, "cycle.yaml")
-        proc = self.run_model_gen("import-urdf", urdf, "--root", "base", "--tip", "l2", "-o", out)
+        _, _, proc = self.import_text(cyc, "cycle")
         self.assertEqual(proc.returncode, 2, proc.stderr)
         self.assertIn("cycle", proc.stderr)
 
     def test_output_into_a_missing_directory(self):
-        urdf = self.write("two_link.urdf", URDF)
-        out = os.path.join(self.tmp, "no", "such", "dir.yaml")
-        proc = self.run_model_gen("import-urdf", urdf, "--root", "base", "--tip", "l2", "-o", out)
+        _, _, proc = self.import_text(URDF, "two_link", os.path.join(self.tmp, "no", "such", "dir.yaml"))
         self.assertEqual(proc.returncode, 2, proc.stderr)
         self.assertIn("cannot write", proc.stderr)
 
     def test_names_stay_one_yaml_value(self):
         # An unquoted "j1 #x" became "j1" (the rest a YAML comment); quoted, generate sees the
         # whole name and refuses it.
-        urdf = self.write("hash.urdf", URDF.replace('name="j1"', 'name="j1 #x"'))
-        out = os.path.join(self.tmp, "hash.yaml")
-        proc = self.run_model_gen("import-urdf", urdf, "--root", "base", "--tip", "l2", "-o", out)
+        _, out, proc = self.import_text(URDF.replace('name="j1"', 'name="j1 #x"'), "hash")
         self.assertEqual(proc.returncode, 0, proc.stderr)
         gen = self.run_model_gen("generate", out, "-o", self.out)
         self.assertEqual(gen.returncode, 2, gen.stderr)
@@ -595,9 +593,7 @@ class ImportUrdfErrors(_GeneratorCase):
 
     def test_small_numbers_round_trip(self):
         # 5e-05 is text to a YAML 1.1 reader: the importer writes 5.0e-05.
-        urdf = self.write("small.urdf", URDF.replace('<origin xyz="0 0 0.2"', '<origin xyz="0 0.00005 0.2"'))
-        out = os.path.join(self.tmp, "small.yaml")
-        proc = self.run_model_gen("import-urdf", urdf, "--root", "base", "--tip", "l2", "-o", out)
+        _, out, proc = self.import_text(URDF.replace('<origin xyz="0 0 0.2"', '<origin xyz="0 0.00005 0.2"'), "small")
         self.assertEqual(proc.returncode, 0, proc.stderr)
         with open(out, encoding="utf-8") as f:
             text = f.read()
