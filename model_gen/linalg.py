@@ -52,12 +52,23 @@ def rpy_to_matrix(rpy):
 
 
 def matrix_to_rpy(r):
-    """Inverse of rpy_to_matrix (URDF convention)."""
-    pitch = math.atan2(-r[2][0], math.hypot(r[0][0], r[1][0]))
-    if abs(math.cos(pitch)) < 1e-12:
-        # Gimbal lock: put all of the rotation about z into yaw.
-        return [0.0, pitch, math.atan2(-r[0][1], r[1][1])]
-    return [math.atan2(r[2][1], r[2][2]), pitch, math.atan2(r[1][0], r[0][0])]
+    """Inverse of rpy_to_matrix (URDF convention).
+
+    Yaw comes from the first column; roll and pitch then come from Rz(yaw)^T R = Ry(pitch)
+    Rx(roll), whose entries used here are of order 1. Taking roll from R's own third row
+    (cos(pitch) sin(roll), cos(pitch) cos(roll)) instead loses up to 1e-4 rad near pitch = pi/2,
+    where those entries are tiny; this way whatever error yaw has, roll absorbs it, and at the
+    lock itself (yaw undefined) the rotation still comes back exact.
+    """
+    yaw = math.atan2(r[1][0], r[0][0])
+    c, s = math.cos(yaw), math.sin(yaw)
+    # Rows of Rz(yaw)^T R that are needed: row 0 and row 1 (row 2 of R is unchanged).
+    m00 = c * r[0][0] + s * r[1][0]
+    m11 = -s * r[0][1] + c * r[1][1]
+    m12 = -s * r[0][2] + c * r[1][2]
+    pitch = math.atan2(-r[2][0], m00)
+    roll = math.atan2(-m12, m11)
+    return [roll, pitch, yaw]
 
 
 def skew(k):

@@ -75,7 +75,7 @@ add_test(NAME model_gen_golden_iiwa7
 set_tests_properties(model_gen_golden_iiwa7 PROPERTIES LABELS unit TIMEOUT 60)
 
 # Python tests (stdlib unittest only; they start the generator with the same interpreter).
-foreach(_py IN ITEMS errors codegen)
+foreach(_py IN ITEMS errors codegen linalg)
   add_test(NAME model_gen_${_py}_py
     COMMAND ${CMAKE_COMMAND} -E env "PYTHONDONTWRITEBYTECODE=1"
             ${Python3_EXECUTABLE} -m unittest -v test_model_gen_${_py}
