@@ -20,8 +20,8 @@ enum class Status : std::uint8_t {
   /// the seed/current configuration outside the limits. Outputs are left at a safe value (the
   /// input configuration, clamped into the limits when it was finite).
   invalid_input,
-  /// A scene add beyond its compile-time capacity; the scene is unchanged.
-  capacity_exceeded,
+  // A scene add beyond its capacity is the scene's own result (AddResult::capacity_exceeded),
+  // not a step status.
 };
 
 /// A short, stable name for logs and CSV files. Real-time safe: yes.
@@ -32,7 +32,6 @@ constexpr const char* to_string(Status s) noexcept {
     case Status::evading: return "evading";
     case Status::hold: return "hold";
     case Status::invalid_input: return "invalid_input";
-    case Status::capacity_exceeded: return "capacity_exceeded";
   }
   return "unknown";
 }

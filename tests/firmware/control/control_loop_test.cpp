@@ -522,6 +522,58 @@ TEST(ControlLoop, MeasurementJustBeyondALimitIsClampedNotInvalid) {
   EXPECT_EQ(rig.loop.counters().holds, 0u);
 }
 
+// At 1 kHz v_max dt is 1.71 mrad for iiwa A1, close to the default limit tolerance (1 mrad).
+// A reading 0.9 mrad past the limit is clamped for the solver, whose command is within v_max dt
+// of the clamped value: up to 2.6 mrad (1.5 v_max dt) from the reading before the loop bounded
+// it again. Every command, tracking or holding (a NaN target), must be within v_max dt of the
+// reading itself and inside the limits. With a wider tolerance and a reading beyond the limit by
+// more than v_max dt, the command is the reading moved v_max dt back towards the limit.
+TEST(ControlLoop, CommandsStayWithinVmaxDtOfAReadingBeyondALimit) {
+  constexpr std::uint32_t kFastUs = 1000;
+  const double dt = static_cast<double>(kFastUs) * 1e-6;
+  const double vd0 = Chain::kVMax[0] * dt;
+  auto run = [&](double beyond_rad, double tolerance_rad, bool nan_target, int cycles) {
+    cfik::ControlLoopConfig<double> cfg = loop_config();
+    cfg.period_us = kFastUs;
+    cfg.limit_tolerance_rad = tolerance_rad;
+    Rig rig(cfg);
+    Q q_start = start_q();
+    q_start[0] = Chain::kQMax[0];
+    hal::BusConfig bc = bus_config(q_start);
+    bc.cycle_period_us = kFastUs;
+    ASSERT_EQ(rig.bus.configure(bc), hal::Result::ok);
+    ASSERT_EQ(rig.bus.activate(), hal::Result::ok);
+    ASSERT_EQ(rig.bus.set_position_offset(0, beyond_rad), hal::Result::ok);
+    auto target = target_of(start_q());  // joint 0 wants to leave its upper limit
+    if (nan_target) target.X_BT.p.x() = std::numeric_limits<double>::quiet_NaN();
+    EmptyScene scene;
+    for (int k = 0; k < cycles; ++k) {
+      const Report& rep = rig.loop.cycle(static_cast<std::uint64_t>(k) * kFastUs, target, scene);
+      // What the bus reported: its true position (the loopback moves at read()) plus the offset.
+      Q q_read = rig.actual();
+      q_read[0] += beyond_rad;
+      ASSERT_EQ(rep.bus, hal::Result::ok) << "cycle " << k;
+      ASSERT_TRUE(rep.sent) << "cycle " << k;
+      if (nan_target) {
+        ASSERT_EQ(rep.status, cfik::Status::invalid_input) << "cycle " << k;
+      }
+      for (int j = 0; j < kDof; ++j) {
+        const auto u = static_cast<std::size_t>(j);
+        EXPECT_LE(std::abs(rep.q_command[j] - q_read[j]), Chain::kVMax[u] * dt + kStepTol_rad)
+            << "cycle " << k << " joint " << j;
+      }
+      if (beyond_rad <= vd0) {
+        EXPECT_TRUE(inside_limits(rep.q_command)) << "cycle " << k << ": " << rep.q_command.transpose();
+      } else {
+        EXPECT_DOUBLE_EQ(rep.q_command[0], q_read[0] - vd0) << "back towards the limit by v_max dt";
+      }
+    }
+  };
+  run(0.9e-3, 1e-3, false, 50);
+  run(0.9e-3, 1e-3, true, 5);
+  run(3e-3, 5e-3, false, 1);
+}
+
 TEST(ControlLoop, MeasurementFarBeyondALimitIsRefusedAndTheArmHolds) {
   // Joint 1 stands 0.05 rad inside its upper limit; then its reading gains 0.2 rad (an encoder
   // offset fault): 0.15 rad beyond the limit, far more than limit_tolerance_rad. Clamping it
@@ -740,6 +792,14 @@ TEST(ControlLoop, AWriteTheBusRefusesIsAHoldAndTheLastAcceptedCommandStaysTheHol
   // The refused command was not carried out, so the next call is not warm-started from it.
   bus.nan_joint = -1;
   EXPECT_EQ(loop.cycle(at_us(k++), target, scene).previous.status, cfik::Status::invalid_input);
+  // A NaN target whose hold the bus refuses is still an invalid input (the refused write turns
+  // the status into hold, which the counter used to see instead).
+  const std::uint64_t invalid_before = loop.counters().invalid_inputs;
+  bus.write_result = hal::Result::error;
+  auto nan_target = target;
+  nan_target.X_BT.p.y() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(loop.cycle(at_us(k++), nan_target, scene).status, cfik::Status::hold);
+  EXPECT_EQ(loop.counters().invalid_inputs, invalid_before + 1);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -108,6 +108,39 @@ TYPED_TEST(Track, JointJustOutsideItsLimitMovesAtMostVmaxDt) {
   }
 }
 
+// A joint standing at exactly +-v_max dt (as S) has its velocity box end at 0. In float the
+// box used to be rounded inwards by "nextafter until inside" from the float product, which from
+// 0 walked ~8e8 subnormals: this test took 56 s for IiwaF on the old code and milliseconds now.
+// The cost is not asserted (no test asserts time); it is bounded by construction, a loop of
+// kBoxRoundingSteps. What is asserted is that the fixed-step rounding still gives a box inside
+// the bound at exactly these inputs: every joint at +-S(v_max) S(dt) and a few ulps either
+// side, at 100 Hz and 1 kHz, each call within v_max dt of q_now and inside the limits.
+TYPED_TEST(Track, JointAtVmaxDtFromZeroIsBoundedInFloat) {
+  using Arm = TypeParam;
+  using S = typename Arm::S;
+  using Chain = typename Arm::Chain;
+  using Sv = cfik::Solver<Chain, typename Arm::Spheres, S>;
+  Sv solver;
+  const auto target = target_of<Arm>(mid_q<Arm>());
+  for (const double dt : {0.01, 0.001}) {
+    for (int i = 0; i < Sv::kDof; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      for (const double sign : {1.0, -1.0}) {
+        S v = static_cast<S>(sign) * static_cast<S>(Chain::kVMax[k]) * static_cast<S>(dt);
+        for (int u = 0; u < 3; ++u) v = std::nextafter(v, -std::numeric_limits<S>::infinity());
+        for (int u = 0; u < 7; ++u, v = std::nextafter(v, std::numeric_limits<S>::infinity())) {
+          typename Sv::JointVector q_now = mid_q<Arm>();
+          q_now[i] = v;
+          typename Sv::JointVector q_cmd;
+          const auto r = solver.track(target, q_now, static_cast<S>(dt), q_cmd);
+          ASSERT_NE(r.status, cfik::Status::invalid_input) << "joint " << i << " at " << v;
+          expect_step_ok<typename Sv::JointVector, Chain>(q_now, q_cmd, dt);
+        }
+      }
+    }
+  }
+}
+
 TYPED_TEST(Track, AtTheTargetHoldsStill) {
   using Arm = TypeParam;
   using S = typename Arm::S;

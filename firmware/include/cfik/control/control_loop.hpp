@@ -11,6 +11,9 @@
 // - Measured positions at most limit_tolerance_rad outside the limits (encoder quantisation,
 //   lag) are clamped into the limits before the solver sees them. A non-finite measurement, or
 //   one further outside, is refused: a bus error (a command computed from it could jump).
+// - Every command written is within v_max dt of the reading itself (in double), and inside the
+//   limits whenever that allows: a reading beyond a limit by more than v_max dt is commanded
+//   back towards it by v_max dt.
 // - A write the bus refuses is a hold: the hold position stays the last accepted command.
 #pragma once
 
@@ -32,9 +35,10 @@ struct ControlLoopConfig {
   std::uint32_t period_us = 10000;  ///< control period; dt of the tracking step
   SolverParams<S> solver{};
   bool avoidance = true;  ///< false: plain closed-loop IK (Algorithm 1), the scene is ignored
-  /// A measured position at most this far outside its limit (rad) is clamped onto it; further
-  /// outside it is refused (a bus error). The command of a clamped cycle is within v_max dt of
-  /// the clamped value, so within v_max dt + limit_tolerance_rad of the reading.
+  /// A measured position at most this far outside its limit (rad) is clamped onto it for the
+  /// solver; further outside it is refused (a bus error). The command is still within v_max dt
+  /// of the reading (the loop bounds it again), and inside the limits unless the reading is
+  /// further outside than v_max dt.
   double limit_tolerance_rad = 1e-3;
 };
 
@@ -99,15 +103,19 @@ class ControlLoop {
       track(target, scene);
     } else {
       report_.status = Status::hold;
-      report_.q_command = have_command_ ? last_command_ : report_.q_measured;
+      for (int j = 0; j < kDof; ++j) {
+        commands_[j].position_rad = have_command_ ? last_command_rad_[j] : static_cast<double>(report_.q_measured[j]);
+        report_.q_command[j] = static_cast<S>(commands_[j].position_rad);
+      }
       previous_.status = Status::invalid_input;  // no solver call this cycle: nothing to continue
       if (report_.bus == hal::Result::retry) ++counters_.bus_retries; else ++counters_.bus_errors;
     }
+    // Counted before the write: a refused write turns the status into hold.
+    if (report_.status == Status::invalid_input) ++counters_.invalid_inputs;
     // Without an accepted command there is no position to hold (a refused reading was replaced
     // by a placeholder): nothing is written, the drives keep their own position.
     if (report_.bus == hal::Result::ok || have_command_) write_commands(now_us);
     if (report_.status == Status::hold || report_.status == Status::invalid_input) ++counters_.holds;
-    if (report_.status == Status::invalid_input) ++counters_.invalid_inputs;
     const std::uint64_t t1 = stopwatch_.now_us();
     const std::uint64_t step_us = t1 > t0 ? t1 - t0 : 0;
     report_.step_us = step_us > UINT32_MAX ? UINT32_MAX : static_cast<std::uint32_t>(step_us);
@@ -168,9 +176,36 @@ class ControlLoop {
     if (report_.status == Status::hold || report_.status == Status::invalid_input) {
       report_.q_command = q_now;
     }
+    bound_by_reading();
     previous_.q_now = q_now;
     previous_.q_cmd = report_.q_command;
     previous_.status = report_.status;
+  }
+
+  // The solver's command is within v_max dt of q_measured, the reading clamped into the limits
+  // and rounded to S. The drives must get one within v_max dt of the reading itself: a reading
+  // 0.9 mrad beyond a limit at 1 kHz (v_max dt 1.7 mrad) otherwise got a command 1.5 v_max dt
+  // away, and in float the clamped reading can round just outside the limit. So the command is
+  // bounded again here, in double, into [reading -+ v_max dt] and the limits; where the two do
+  // not meet (a reading beyond a limit by more than v_max dt) it is the reading moved v_max dt
+  // back towards the limit. Fills commands_ and report_.q_command.
+  void bound_by_reading() noexcept {
+    const double dt = static_cast<double>(dt_s());
+    for (int j = 0; j < kDof; ++j) {
+      const auto u = static_cast<std::size_t>(j);
+      const double read = states_[j].position_rad;  // finite and within the tolerance (read_states)
+      const double vd = Chain::kVMax[u] * dt;
+      const double lo = read - vd > Chain::kQMin[u] ? read - vd : Chain::kQMin[u];
+      const double hi = read + vd < Chain::kQMax[u] ? read + vd : Chain::kQMax[u];
+      double c = static_cast<double>(report_.q_command[j]);
+      if (lo <= hi) {
+        c = c < lo ? lo : (c > hi ? hi : c);
+      } else {
+        c = read > Chain::kQMax[u] ? read - vd : read + vd;
+      }
+      commands_[j].position_rad = c;
+      report_.q_command[j] = static_cast<S>(c);
+    }
   }
 
   void write_commands(std::uint64_t now_us) noexcept {
@@ -182,11 +217,10 @@ class ControlLoop {
       previous_.status = Status::invalid_input;  // the command was not carried out
       return;
     }
-    for (int j = 0; j < kDof; ++j) commands_[j].position_rad = static_cast<double>(report_.q_command[j]);
     report_.write = bus_.write(now_us, commands_, static_cast<std::size_t>(kDof));
     if (report_.write == hal::Result::ok) {
       report_.sent = true;
-      last_command_ = report_.q_command;
+      for (int j = 0; j < kDof; ++j) last_command_rad_[j] = commands_[j].position_rad;
       have_command_ = true;
       return;
     }
@@ -204,7 +238,7 @@ class ControlLoop {
   Scene<S, 1, 1, 1> empty_scene_{};
   hal::JointState states_[static_cast<std::size_t>(kDof)]{};
   hal::JointCommand commands_[static_cast<std::size_t>(kDof)]{};
-  JointVector last_command_ = JointVector::Zero();
+  double last_command_rad_[static_cast<std::size_t>(kDof)]{};  // the last command the bus accepted
   Previous previous_{};  // the last track call, for the next one's warm start
   bool have_command_ = false;
   ControlLoopCounters counters_{};

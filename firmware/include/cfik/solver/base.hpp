@@ -158,15 +158,25 @@ class SolverBase {
   // than vmax dt (Track.JointJustOutsideItsLimitMovesAtMostVmaxDt). The box is empty only if the
   // joint is outside its limit by more than vmax dt (a dt_s below 1e-9 rad / vmax): then it is
   // the clamped value, inside the limits.
+  //
+  // The bounds start from q0 -+ vmax dt computed in double and rounded to S, so they are within
+  // half an ulp of the exact box and at most kBoxRoundingSteps nextafter steps (one suffices;
+  // the double check itself rounds, hence a few) bring them inside. A fixed count, not "until
+  // inside": starting from the S product instead, a float joint at q = vmax dt (iiwa A3 at 1
+  // degree, 100 Hz) put lo at 0 and stepped ~8e8 subnormals up to the bound. Should the steps
+  // not suffice, the bound is q0 itself (no motion that way), which is inside.
+  static constexpr int kBoxRoundingSteps = 4;
   void velocity_box(const JointVector& q0, S dt_s) noexcept {
     const S inf = std::numeric_limits<S>::infinity();
     for (int i = 0; i < kDof; ++i) {
       const double vd = Chain::kVMax[static_cast<std::size_t>(i)] * static_cast<double>(dt_s);
       const double qd = static_cast<double>(q0[i]);
-      S lo = q0[i] - v_max_[i] * dt_s;
-      S hi = q0[i] + v_max_[i] * dt_s;
-      while (qd - static_cast<double>(lo) > vd && lo < q0[i]) lo = std::nextafter(lo, inf);
-      while (static_cast<double>(hi) - qd > vd && hi > q0[i]) hi = std::nextafter(hi, -inf);
+      S lo = static_cast<S>(qd - vd);
+      S hi = static_cast<S>(qd + vd);
+      for (int k = 0; k < kBoxRoundingSteps && qd - static_cast<double>(lo) > vd; ++k) lo = std::nextafter(lo, inf);
+      for (int k = 0; k < kBoxRoundingSteps && static_cast<double>(hi) - qd > vd; ++k) hi = std::nextafter(hi, -inf);
+      if (qd - static_cast<double>(lo) > vd || lo > q0[i]) lo = q0[i];
+      if (static_cast<double>(hi) - qd > vd || hi < q0[i]) hi = q0[i];
       lo_[i] = lo > q_min_[i] ? lo : q_min_[i];
       hi_[i] = hi < q_max_[i] ? hi : q_max_[i];
       if (lo_[i] > hi_[i]) lo_[i] = hi_[i] = solver_detail::clamp(q0[i], q_min_[i], q_max_[i]);

@@ -11,6 +11,12 @@ namespace cfik::solver_detail {
 
 inline constexpr double kRotationTolerance = 1e-6;  // |R^T R - I| entries
 inline constexpr int kMaxStallWindow = 32;
+// Upper ends of the iteration budgets: far beyond any use (the defaults are 100 x 61 and 8 + 8),
+// and small enough that the counts (SolveResult::iterations, an int) and the attempt loop
+// cannot overflow: 10^4 x (1 + 10^4) and 2 x 10^4 stay far below 2^31.
+inline constexpr int kMaxIterationsLimit = 10000;
+inline constexpr int kMaxRestartsLimit = 10000;
+inline constexpr int kMaxTrackIterationsLimit = 10000;
 // The shortest dt of a step (s): 1 / dt turns motion into velocities, and a smaller one
 // overflows them (then psi is NaN, which must never read as clear).
 inline constexpr double kMinDt_s = 1e-6;
@@ -28,8 +34,10 @@ inline bool params_valid(const SolverParams<S>& p) noexcept {
          p.nr_factor >= S(0) && finite(p.margin_m) && p.margin_m >= S(0) && finite(p.damping) &&
          p.damping > S(0) && finite(p.damping_error_gain) && p.damping_error_gain >= S(0) &&
          finite(p.max_step_rad) && p.max_step_rad > S(0) && p.max_iterations >= 1 && p.max_restarts >= 0 &&
+         p.max_iterations <= kMaxIterationsLimit && p.max_restarts <= kMaxRestartsLimit &&
          p.stall_window >= 1 && p.stall_window <= kMaxStallWindow && finite(p.stall_ratio) &&
          p.stall_ratio > S(0) && p.track_iterations >= 1 && p.track_fallback_iterations >= 0 &&
+         p.track_iterations <= kMaxTrackIterationsLimit && p.track_fallback_iterations <= kMaxTrackIterationsLimit &&
          finite(p.track_task_fraction) && p.track_task_fraction > S(0) && p.track_task_fraction <= S(1) &&
          (p.track_warm_start == WarmStart::off || p.track_warm_start == WarmStart::always ||
           p.track_warm_start == WarmStart::after_miss) &&
