@@ -886,10 +886,14 @@ TEST(RunFixedRate, RunsAtAbsoluteDeadlinesAndALateCycleDoesNotShiftLaterOnes) {
           deadline_us.push_back(now_us);
           start_us.push_back(clock.now_us());
           t = target;
+          // Every fifth cycle a NaN target: the report then says invalid_input, which shows
+          // that the cycle ran on the provider's target (a default Target is valid).
+          if (deadline_us.size() % 5 == 0) t.X_BT.p.z() = std::numeric_limits<double>::quiet_NaN();
         },
         [&](const Report& rep) {
           ++reports;
-          EXPECT_NE(rep.status, cfik::Status::invalid_input);  // the provider's target was used
+          const bool nan_cycle = reports % 5 == 0;
+          EXPECT_EQ(rep.status == cfik::Status::invalid_input, nan_cycle) << "cycle " << reports;
         });
     EXPECT_EQ(timing.cycles, 50u);
     EXPECT_EQ(timing.late_cycles, 0u);
