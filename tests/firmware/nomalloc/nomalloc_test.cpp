@@ -94,12 +94,15 @@ struct Lcg {
 
 // Release: thousands of calls (1,700 per human scene, 220 per full scene). Without NDEBUG (a
 // sanitizer build, about 30x slower) and under qemu-user (CFIK_TEST_EMULATED, the ARM-Linux
-// cross builds): a few dozen, so the binary stays under 20 s; the code paths are the same.
+// cross builds): a few dozen, so the binary stays under 20 s. Those few calls cover fewer paths
+// (the full scenes' four calls may all hold), so only the release run requires moving calls.
 #if defined(NDEBUG) && !defined(CFIK_TEST_EMULATED)
+constexpr bool kFullCounts = true;
 constexpr int kHumanSolves = 200, kHumanTracks = 1500, kFullSolves = 20, kFullTracks = 200;
 constexpr int kFullRestarts = 1, kFullIterations = 10, kFullTrackIterations = 8;
 constexpr int kHumanRestarts = 4, kHumanIterations = 40;
 #else
+constexpr bool kFullCounts = false;
 constexpr int kHumanSolves = 2, kHumanTracks = 20, kFullSolves = 1, kFullTracks = 3;
 constexpr int kFullRestarts = 0, kFullIterations = 3, kFullTrackIterations = 2;
 constexpr int kHumanRestarts = 1, kHumanIterations = 15;
@@ -232,8 +235,10 @@ void exercise(SceneT& scene, int n_solve, int n_track, bool move_human, double f
   solver.track(bad, q, scene, S(0.002), q_out);
   solver.track(targets[0], q, S(0.002), q_out);      // the scene-free overload
   EXPECT_NO_HEAP(armed);
-  // Every kind of call must have been exercised, or "no heap" says little about it.
-  EXPECT_GT(statuses[static_cast<int>(cfik::Status::converged)] + statuses[static_cast<int>(cfik::Status::off_target)], 0);
+  // Calls that moved the arm must have been exercised, or "no heap" says little about them.
+  if (kFullCounts) {
+    EXPECT_GT(statuses[static_cast<int>(cfik::Status::converged)] + statuses[static_cast<int>(cfik::Status::off_target)], 0);
+  }
   std::printf("[ info     ] %s/%s: statuses converged %d, off_target %d, evading %d, hold %d, invalid %d\n",
               Chain::kName, Set::kName, statuses[0], statuses[1], statuses[2], statuses[3], statuses[4]);
 }
