@@ -24,9 +24,7 @@ def _floats(text, n, path, what):
     return vals
 
 
-def _float(text, path, what, default=None):
-    if text is None and default is not None:
-        return default
+def _float(text, path, what):
     try:
         v = float(text)
     except (TypeError, ValueError):
