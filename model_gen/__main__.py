@@ -15,17 +15,16 @@ def _generate(args):
 
     # Every file is read, checked and rendered before any header is written: a bad file leaves
     # the output directory as it was.
-    models = []
+    by_name = {}
     for path in args.model:
         m = model.load(path)
         if args.expect_name is not None and m.name != args.expect_name:
             raise ModelError(path, None, "name", f"'{m.name}', but this build expects '{args.expect_name}' "
                              f"(the file's name): its header would replace {m.name}.hpp")
-        for other in models:
-            if other.name == m.name:
-                raise ModelError(path, None, "name", f"'{m.name}' is also the name of {other.path}: both would write {m.name}.hpp")
-        models.append(m)
-    rendered = [(m, emit.render(m)) for m in models]
+        if m.name in by_name:
+            raise ModelError(path, None, "name", f"'{m.name}' is also the name of {by_name[m.name].path}: both would write {m.name}.hpp")
+        by_name[m.name] = m
+    rendered = [(m, emit.render(m)) for m in by_name.values()]
     for m, text in rendered:
         out = emit.write_text(m, text, args.output)
         if args.verbose:

@@ -78,7 +78,7 @@ def _convert(node, field, path, depth=0, count=None):
         text = node.value
         if not (_DECIMAL.match(text) or _SPECIAL.match(text)):
             raise ModelError(path, line, where or "yaml", f"'{text}' is not a plain decimal number (write e.g. 10, 0.5 or 1.0e-3)")
-        if value == 0 and any(c in "123456789" for c in text.split("e")[0].split("E")[0]):
+        if value == 0 and re.search(r"[1-9]", re.split(r"[eE]", text)[0]):
             raise ModelError(path, line, where or "yaml", f"'{text}' is too small for a double (it reads as 0)")
     return Node(value, line, field)
 

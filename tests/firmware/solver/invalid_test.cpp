@@ -249,18 +249,16 @@ TYPED_TEST(Invalid, BadParameters) {
   expect_rejected(p);
   // Budgets beyond 10,000: max_restarts = INT_MAX overflowed the attempt counter (solve never
   // ended) and huge track budgets overflowed SolveResult::iterations.
-  p = cfik::SolverParams<S>{};
-  p.max_restarts = std::numeric_limits<int>::max();
-  expect_rejected(p);
-  p = cfik::SolverParams<S>{};
-  p.max_iterations = 10001;
-  expect_rejected(p);
-  p = cfik::SolverParams<S>{};
-  p.track_iterations = 10001;
-  expect_rejected(p);
-  p = cfik::SolverParams<S>{};
-  p.track_fallback_iterations = std::numeric_limits<int>::max();
-  expect_rejected(p);
+  constexpr int kIntMax = std::numeric_limits<int>::max();
+  for (int cfik::SolverParams<S>::*budget : {&cfik::SolverParams<S>::max_restarts, &cfik::SolverParams<S>::max_iterations,
+                                            &cfik::SolverParams<S>::track_iterations,
+                                            &cfik::SolverParams<S>::track_fallback_iterations}) {
+    for (const int n : {10001, kIntMax}) {
+      p = cfik::SolverParams<S>{};
+      p.*budget = n;
+      expect_rejected(p);
+    }
+  }
   // solve's dt: 0 (a static check) or at least 1 us; a denormal one overflowed 1 / dt.
   for (const S dt : {std::numeric_limits<S>::denorm_min(), S(1e-7), S(-1)}) {
     p = cfik::SolverParams<S>{};
