@@ -468,6 +468,39 @@ TEST(ControlLoop, InactiveBusIsNotCommandedButTheReportSaysWhatWouldHaveBeenSent
   EXPECT_EQ(rig.loop.counters().write_errors, 0u);
 }
 
+// The loop and the bus disagree about the period (either way): every cycle is a bus error, no
+// solver call, nothing is written (there is no accepted command to hold), the arm stays.
+TEST(ControlLoop, ABusConfiguredForAnotherPeriodIsABusErrorAndTheArmStays) {
+  for (const std::uint32_t bus_period_us : {kPeriodUs / 10, kPeriodUs * 2, kPeriodUs + 1}) {
+    Rig rig;
+    hal::BusConfig bc = bus_config(start_q());
+    bc.cycle_period_us = bus_period_us;
+    ASSERT_EQ(rig.bus.configure(bc), hal::Result::ok);
+    ASSERT_EQ(rig.bus.activate(), hal::Result::ok);
+    EmptyScene scene;
+    constexpr int kCycles = 5;
+    for (int k = 0; k < kCycles; ++k) {
+      const Report& rep = rig.loop.cycle(at_us(k), target_of(goal_q()), scene);
+      EXPECT_TRUE(rep.period_mismatch) << bus_period_us;
+      EXPECT_EQ(rep.bus, hal::Result::error);
+      EXPECT_EQ(rep.status, cfik::Status::hold);
+      EXPECT_EQ(rep.solve.iterations, 0);  // the solver was not called
+      EXPECT_FALSE(rep.sent);
+      EXPECT_EQ(rig.actual(), start_q()) << "cycle " << k;
+    }
+    EXPECT_EQ(rig.loop.counters().bus_errors, static_cast<std::uint64_t>(kCycles));
+    EXPECT_EQ(rig.loop.counters().holds, static_cast<std::uint64_t>(kCycles));
+  }
+  // The same rig with equal periods moves (the check above is not always on).
+  Rig rig;
+  ASSERT_NO_FATAL_FAILURE(rig.start(start_q()));
+  EmptyScene scene;
+  const Report& rep = rig.loop.cycle(at_us(0), target_of(goal_q()), scene);
+  EXPECT_FALSE(rep.period_mismatch);
+  EXPECT_TRUE(rep.sent);
+  EXPECT_NE(rep.q_command, start_q());
+}
+
 // ---------------------------------------------------------------------------------------------
 // 4. A measurement just beyond a limit is clamped, not refused.
 

@@ -79,6 +79,38 @@ TYPED_TEST(Invalid, NonFiniteTarget) {
   }
 }
 
+// Positions beyond the scene's bound (1e4 m) are bad input, as they are for obstacles; a target
+// at the bound is still a (far) target: the arm moves toward it.
+TYPED_TEST(Invalid, TargetBeyondThePositionBound) {
+  Fixture<TypeParam> f;
+  using S = typename TypeParam::S;
+  const S beyond = S(1.5e4);
+  for (int axis = 0; axis < 3; ++axis) {
+    for (const S sign : {S(1), S(-1)}) {
+      auto t = f.target;
+      t.X_BT.p[axis] = sign * beyond;
+      f.expect_invalid(t, f.q, static_cast<const RawScene<S>*>(nullptr), S(0.01), f.q);
+    }
+  }
+  auto t = f.target;
+  t.n_tasks = 1;
+  t.tasks[0].point = 0;
+  t.tasks[0].direction_B = cfik::Vec3<S>::UnitY();
+  t.tasks[0].target_m = -beyond;
+  f.expect_invalid(t, f.q, static_cast<const RawScene<S>*>(nullptr), S(0.01), f.q);
+  t.tasks[0].target_m = S(0);
+  t.tasks[0].direction_B = cfik::Vec3<S>(S(0), S(3e38), S(0));  // finite in float and double; its norm is not in float
+  f.expect_invalid(t, f.q, static_cast<const RawScene<S>*>(nullptr), S(0.01), f.q);
+
+  // At the bound: accepted, and the arm moves toward it.
+  t = f.target;
+  t.X_BT.p = cfik::Vec3<S>(S(1e4), S(0), S(0));
+  typename Fixture<TypeParam>::Q out;
+  const auto r = f.solver.track(t, f.q, S(0.01), out);
+  EXPECT_EQ(r.status, cfik::Status::off_target);
+  EXPECT_GT((out - f.q).cwiseAbs().maxCoeff(), S(1e-4));
+}
+
 TYPED_TEST(Invalid, RotationNotOrthonormal) {
   Fixture<TypeParam> f;
   using S = typename TypeParam::S;

@@ -15,6 +15,7 @@
 //   limits whenever that allows: a reading beyond a limit by more than v_max dt is commanded
 //   back towards it by v_max dt.
 // - A write the bus refuses is a hold: the hold position stays the last accepted command.
+// - A bus configured for another period than the loop's is a bus error on every cycle.
 #pragma once
 
 #include <cmath>
@@ -47,7 +48,7 @@ struct ControlLoopCounters {
   std::uint64_t overruns = 0;  ///< cycles whose own work took longer than the period
   std::uint64_t holds = 0;     ///< cycles that held (sent no fresh target)
   std::uint64_t bus_retries = 0;
-  std::uint64_t bus_errors = 0;  ///< read errors, refused readings included
+  std::uint64_t bus_errors = 0;  ///< read errors, refused readings and period mismatches included
   std::uint64_t write_errors = 0;  ///< writes the bus refused (counted as holds too)
   std::uint64_t invalid_inputs = 0;
 };
@@ -80,6 +81,8 @@ class ControlLoop {
     /// First joint whose reading was refused (not finite, or beyond a limit by more than
     /// limit_tolerance_rad), -1 if none. The read is then an error.
     int refused_joint = -1;
+    /// The bus's cycle_period_us is not the loop's period_us; the cycle is then a bus error.
+    bool period_mismatch = false;
     /// q_command went to the bus and the bus accepted it (it is now the hold position).
     bool sent = false;
     hal::Result write = hal::Result::ok;  ///< the bus's answer when a write was attempted
@@ -99,6 +102,13 @@ class ControlLoop {
     ++counters_.cycles;
     report_ = CycleReport{};
     report_.bus = read_states(now_us);
+    // The bus was configured for one period and the loop for another: one of the two is wrong
+    // about the rate the cycles come at, and v_max dt (the loop's bound on every step, and the
+    // CANopen master's bound on every target step) would be computed for the wrong dt. No
+    // solver call; the hold rules below apply (a bus error).
+    report_.period_mismatch = bus_.state() != hal::LifecycleState::unconfigured &&
+                              bus_.config().cycle_period_us != config_.period_us;
+    if (report_.period_mismatch) report_.bus = hal::Result::error;
     if (report_.bus == hal::Result::ok) {
       track(target, scene);
     } else {

@@ -47,18 +47,24 @@ inline bool params_valid(const SolverParams<S>& p) noexcept {
          finite(p.psi_clearance) && p.psi_clearance >= S(0);
 }
 
-/// The target: finite, R orthonormal (pose mode), point tasks with valid indices and non-zero
-/// finite directions.
+/// The target: finite and within the scene's position bound (1e4 m, scene.hpp), R orthonormal
+/// (pose mode), point tasks with valid indices, non-zero directions and offsets within the same
+/// bound. A target beyond the bound is a bad input, not a far one: no arm reaches 10 km, and at
+/// 1e200 m the task error is so large that the step cannot move (an off_target that holds).
 template <typename S>
 inline bool target_valid(const Target<S>& t, int n_points) noexcept {
-  if (!all_finite(t.X_BT.p)) return false;
+  using scene_detail::bounded;
+  using scene_detail::kMaxPosition_m;
+  if (!bounded(t.X_BT.p, kMaxPosition_m)) return false;
   if (t.mode == TaskMode::pose && !is_rotation(t.X_BT.R, static_cast<S>(kRotationTolerance))) return false;
   if (t.mode != TaskMode::pose && t.mode != TaskMode::position) return false;
   if (t.n_tasks < 0 || t.n_tasks > kMaxPointTasks) return false;
   for (int i = 0; i < t.n_tasks; ++i) {
     const auto& k = t.tasks[static_cast<std::size_t>(i)];
     if (k.point < 0 || k.point >= n_points) return false;
-    if (!all_finite(k.direction_B) || !finite(k.target_m)) return false;
+    // A direction's scale does not matter (it is normalised), but its norm must not overflow.
+    if (!bounded(k.direction_B, kMaxPosition_m) || !finite(k.target_m)) return false;
+    if (!(std::abs(k.target_m) <= static_cast<S>(kMaxPosition_m))) return false;
     if (!(k.direction_B.norm() > S(1e-6))) return false;
   }
   return true;
