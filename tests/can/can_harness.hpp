@@ -4,10 +4,14 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "cfik_drive_sim/drive_sim.hpp"
+#include "cfik_hal/canopen/cob_id.hpp"
 #include "cfik_hal/canopen/csp_master.hpp"
+#include "cfik_hal/canopen/pdo.hpp"
+#include "cfik_hal/canopen/units.hpp"
 #include "cfik_hal/memory_bus/memory_bus.hpp"
 
 namespace cfik::test {
@@ -16,19 +20,34 @@ namespace co = hal::canopen;
 
 /// The master's transport: endpoint 0 of the memory bus, with a gate that makes sends return
 /// would_block (a full tx queue: SocketCAN's ENOBUFS / EAGAIN) while `block_sends` is set: every
-/// send, or only those of one COB-ID.
+/// send, or only those of one COB-ID. It also keeps a copy of every frame the bus accepted from
+/// the master (`sent`, cleared by Harness::step): what went on the wire from the master's side,
+/// told apart from frames the drives or the injector send on the same ids. The copies go into
+/// storage reserved up front (no allocation inside read()/write()); beyond it they are counted
+/// in `sent_dropped`, which a test relying on `sent` must check is 0.
 class GatedTransport final : public hal::CanTransport {
  public:
-  explicit GatedTransport(hal::CanTransport& inner) : inner_(inner) {}
+  static constexpr std::size_t kSentCapacity = 4096;
+  explicit GatedTransport(hal::CanTransport& inner) : inner_(inner) { sent.reserve(kSentCapacity); }
   bool block_sends = false;
   std::uint32_t block_id = 0;  ///< when not 0: only frames with this COB-ID are refused
   std::uint64_t blocked = 0;   ///< sends refused so far
+  std::vector<hal::CanFrame> sent;
+  std::uint64_t sent_dropped = 0;
   hal::SendStatus send(const hal::CanFrame& frame) override {
     if (block_sends && (block_id == 0 || frame.id == block_id)) {
       ++blocked;
       return hal::SendStatus::would_block;
     }
-    return inner_.send(frame);
+    const hal::SendStatus s = inner_.send(frame);
+    if (s == hal::SendStatus::ok) {
+      if (sent.size() < sent.capacity()) {
+        sent.push_back(frame);
+      } else {
+        ++sent_dropped;
+      }
+    }
+    return s;
   }
   hal::ReceiveStatus receive(hal::CanFrame* out) override { return inner_.receive(out); }
 
@@ -49,10 +68,16 @@ struct Harness {
   std::uint64_t t_us = 0;
   hal::Result last_read = hal::Result::error;
   std::vector<hal::CanFrame> spied;  // frames the spy saw in the last step
+  // Per joint, decoded from the RPDOs the master put on the bus (gate.sent), independently of
+  // the master's diagnostics: how many in the last step, the target of the last one seen in any
+  // step so far, and that target as it was before the last step.
+  std::vector<int> wire_rpdos;
+  std::vector<std::optional<std::int32_t>> wire_target, wire_target_before;
 
   explicit Harness(std::size_t joints = 3, std::uint32_t hb_timeout_us = 50000, std::uint32_t tpdo_timeout = 3,
                    double lag_s = 0.0)
-      : n(joints), states(joints), commands(joints) {
+      : n(joints), states(joints), commands(joints), wire_rpdos(joints, 0), wire_target(joints),
+        wire_target_before(joints) {
     options.joint_count = n;
     options.heartbeat_timeout_us = hb_timeout_us;
     options.tpdo_timeout_cycles = tpdo_timeout;
@@ -92,8 +117,10 @@ struct Harness {
   hal::Result step() {
     t_us += kPeriodUs;
     bus.set_time_us(t_us);
+    gate.sent.clear();
     last_read = master->read(t_us, states.data(), n);
     (void)master->write(t_us, commands.data(), n);
+    decode_sent_rpdos();
     sim->poll(t_us);
     spied.clear();
     hal::CanFrame f;
@@ -107,6 +134,33 @@ struct Harness {
       if (step() == hal::Result::ok) return true;
     }
     return false;
+  }
+
+  /// Fills wire_* from the frames the master sent this step (see GatedTransport::sent).
+  void decode_sent_rpdos() {
+    wire_target_before = wire_target;
+    for (auto& c : wire_rpdos) c = 0;
+    for (const hal::CanFrame& f : gate.sent) {
+      const co::CobId id = co::classify_cob_id(f.id);
+      if (f.extended || id.kind != co::CobKind::rpdo) continue;
+      for (std::size_t j = 0; j < n; ++j) {
+        if (options.joints[j].node_id != id.node || options.joints[j].rpdo != id.pdo) continue;
+        co::CspCommand c;
+        if (co::decode_rpdo(f, id.pdo, id.node, &c) != co::CodecStatus::ok) continue;
+        ++wire_rpdos[j];
+        wire_target[j] = c.target_position;
+      }
+    }
+  }
+
+  /// Commands every joint dq rad away from the target last sent on the wire, so that a cycle
+  /// that follows the loop and one that holds put different targets on the bus.
+  void command_away_from_hold(double dq) {
+    for (std::size_t j = 0; j < n; ++j) {
+      double q = 0.0;
+      (void)co::counts_to_radians(options.joints[j].scaling, wire_target[j].value_or(0), &q);
+      commands[j].position_rad = q + dq;
+    }
   }
 
   /// Commands every joint to its measured position (a hold from the loop's side).

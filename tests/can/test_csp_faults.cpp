@@ -38,9 +38,22 @@ void bring_up(Harness& h) {
   for (int i = 0; i < 3; ++i) ASSERT_EQ(h.step(), Result::ok);
 }
 
-// After a fault is detected in read(), the same cycle's write() must carry no new target.
+// After a fault is detected in read(), the same cycle's write() must carry no new target. Checked
+// on the wire: the RPDO the master sent this step for each joint (decoded by the harness from the
+// frames the bus accepted, not taken from the master's diagnostics) repeats the target of the
+// last RPDO before it. The check means something only if the loop asked for another target, so
+// that is checked too (commands set by command_away_from_hold, or some other move).
 void expect_all_holding(const Harness& h) {
-  for (std::size_t j = 0; j < h.n; ++j) EXPECT_TRUE(h.master->diagnostics(j).holding) << "joint " << j;
+  ASSERT_EQ(h.gate.sent_dropped, 0u);
+  for (std::size_t j = 0; j < h.n; ++j) {
+    ASSERT_EQ(h.wire_rpdos[j], 1) << "joint " << j << ": RPDOs sent this cycle";
+    ASSERT_TRUE(h.wire_target_before[j].has_value()) << "joint " << j << ": no earlier RPDO to hold";
+    EXPECT_EQ(*h.wire_target[j], *h.wire_target_before[j]) << "joint " << j << ": a new target went out";
+    std::int32_t wanted = 0;
+    ASSERT_EQ(co::radians_to_counts(h.options.joints[j].scaling, h.commands[j].position_rad, &wanted), co::UnitStatus::ok);
+    EXPECT_NE(wanted, *h.wire_target_before[j]) << "joint " << j << ": the loop asked for the hold itself, so the check proves nothing";
+    EXPECT_TRUE(h.master->diagnostics(j).holding) << "joint " << j;
+  }
 }
 
 TEST(CspBringUp, NmtStartThenStateMachineToOperationEnabled) {
@@ -131,11 +144,13 @@ TEST(CspFaults, TpdoTimeoutReportsJointQuickStopsItAndRecovers) {
   bring_up(h);
   h.sim->apply(fault(11, FaultKind::silent, true));
   EXPECT_EQ(h.step(), Result::ok) << "the TPDO answering the last SYNC was already on the bus";
+  h.command_away_from_hold(0.01);  // the loop wants to move on
   ASSERT_EQ(h.step(), Result::retry);
   EXPECT_EQ(h.states[1].health, JointHealth::stale);
   EXPECT_EQ(h.states[0].health, JointHealth::ok);
   expect_all_holding(h);  // a stale joint already stops new targets for every joint
   h.step();
+  h.command_away_from_hold(0.01);
   const Result r = h.step();
   EXPECT_EQ(r, Result::error);
   EXPECT_EQ(h.states[1].health, JointHealth::timeout);
@@ -181,8 +196,10 @@ TEST(CspFaults, HeartbeatTimeoutIsATimeoutWithTheHeartbeatCode) {
   h.step();  // the TPDO answering the last SYNC was already on the bus
   Result r = Result::ok;
   for (int i = 0; i < 10 && h.states[2].health != JointHealth::timeout; ++i) {
+    h.command_away_from_hold(0.01);
     r = h.step();
     EXPECT_NE(h.states[2].health, JointHealth::ok);
+    expect_all_holding(h);
   }
   EXPECT_EQ(r, Result::error);
   EXPECT_EQ(h.states[2].health, JointHealth::timeout);
@@ -206,6 +223,7 @@ TEST(CspFaults, EmcyDriveFaultHoldsResetsAndRecoversWhenCleared) {
   const double held1 = h.sim_rad(1);
   for (int i = 0; i < 10; ++i) {
     EXPECT_EQ(h.step(), Result::error);
+    expect_all_holding(h);  // the commands still ask for +0.02 rad
     EXPECT_EQ(h.states[0].health, JointHealth::drive_fault);
     EXPECT_NEAR(h.sim_rad(1), held1, 1e-4) << "no joint moves while one is in fault";
   }
@@ -223,6 +241,7 @@ TEST(CspFaults, StatuswordNotOperationEnabledHoldsAndRecovers) {
   bring_up(h);
   h.sim->apply(fault(11, FaultKind::wrong_statusword, true, co::encode_statusword(co::Cia402State::switched_on)));
   h.step();  // the TPDO answering the last SYNC was already on the bus
+  h.command_away_from_hold(0.01);
   ASSERT_EQ(h.step(), Result::retry);
   EXPECT_EQ(h.states[1].health, JointHealth::not_enabled);
   expect_all_holding(h);
@@ -236,6 +255,7 @@ TEST(CspFaults, UndefinedStatuswordIsAProtocolErrorThenATimeout) {
   bring_up(h);
   h.sim->apply(fault(12, FaultKind::wrong_statusword, true, 0x0001));
   h.step();  // the TPDO answering the last SYNC was already on the bus
+  h.command_away_from_hold(0.01);
   ASSERT_EQ(h.step(), Result::retry);
   EXPECT_EQ(h.states[2].health, JointHealth::protocol_error);
   expect_all_holding(h);
@@ -266,6 +286,7 @@ TEST(CspFaults, BusOffIsABusErrorOnEveryJointAndClearsWithTraffic) {
   Harness h;
   bring_up(h);
   h.bus.inject_error_frame(hal::can_error::kBusOff);
+  h.command_away_from_hold(0.01);
   ASSERT_EQ(h.step(), Result::error);
   for (const auto& s : h.states) {
     EXPECT_EQ(s.health, JointHealth::bus_error);
@@ -309,11 +330,21 @@ TEST(CspFaults, MalformedFramesAreProtocolErrorsAndNeverMoveAJoint) {
   bad.len = 4;  // a TPDO must be 6 bytes
   bad.data[0] = 0x27;
   ASSERT_EQ(h.bus.endpoint(2)->send(bad), hal::SendStatus::ok);
+  h.command_away_from_hold(0.01);
   h.commands[0].position_rad = q0 + 0.5;  // the loop would like to move ...
+  const std::uint64_t rpdos_before = h.sim->node(0).rpdos;
   EXPECT_EQ(h.step(), Result::retry);
   EXPECT_EQ(h.states[0].health, JointHealth::protocol_error);
   expect_all_holding(h);  // ... but nothing new is sent this cycle
-  EXPECT_NEAR(h.states[0].position_rad, q0, 1e-4);
+  // h.states was read before this cycle's RPDO went out: the drive itself tells whether it moved.
+  // It got this cycle's RPDO, with the target of q0, and stands at q0 after the SYNC (lag 0: it
+  // would stand at q0 + 0.5 had that been sent).
+  std::int32_t q0_counts = 0;
+  ASSERT_EQ(co::radians_to_counts(h.options.joints[0].scaling, q0, &q0_counts), co::UnitStatus::ok);
+  EXPECT_EQ(h.sim->node(0).rpdos, rpdos_before + 1);
+  EXPECT_EQ(h.sim->node(0).received_target, q0_counts);
+  EXPECT_EQ(h.sim->node(0).demand_counts, q0_counts);
+  EXPECT_NEAR(h.sim_rad(0), q0, 1e-4);
   EXPECT_GE(h.master->counters().malformed_frames, 1u);
 }
 
@@ -344,7 +375,7 @@ TEST(CspFaults, GarbageFromTheDrivesNeverCrashesAndNeverMovesAJoint) {
   h.sim->apply(fault(0, FaultKind::garbage, true, 20));
   std::vector<double> held(h.n);
   for (std::size_t j = 0; j < h.n; ++j) held[j] = h.sim_rad(j);
-  int protocol_errors = 0;
+  int protocol_errors = 0, held_cycles = 0;
   for (int i = 0; i < 200; ++i) {
     for (std::size_t j = 0; j < h.n; ++j) h.commands[j].position_rad = held[j] + 0.001 * i;  // wants to move
     const Result r = h.step();
@@ -353,9 +384,11 @@ TEST(CspFaults, GarbageFromTheDrivesNeverCrashesAndNeverMovesAJoint) {
       EXPECT_TRUE(std::isfinite(s.position_rad));
     }
     if (r != Result::ok) {
+      ++held_cycles;
       expect_all_holding(h);
     }
   }
+  EXPECT_GT(held_cycles, 0) << "the hold check above never ran";
   EXPECT_GT(protocol_errors, 0);
   EXPECT_GT(h.master->counters().malformed_frames, 0u);
   // Garbage every cycle: every cycle holds, so no joint moved.

@@ -1,6 +1,6 @@
 // The paper's three scenarios on the loopback HAL at reduced duration: with CFIK, no collision,
-// no limit violation and a bounded tracking error; with CFIK off, scenario A does collide (so
-// the scenario really tests avoidance).
+// no limit violation and a bounded tracking error; with CFIK off, each of A, B and C does collide
+// (so each scenario really tests avoidance).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -57,6 +57,14 @@ TEST(PaperScenarios, C_ThreeArms) {
   s.rate_hz = 50;
   s.duration_s = 16;
   expect_safe(cfik::cell::run_cell(s, true), 1.0);
+  // The control, at the same rate and duration: without avoidance the arms do collide (the right
+  // arm runs into the iiwa about 8 s in), so the run above really tests avoidance.
+  const auto off = cfik::cell::run_cell(s, false);
+  EXPECT_GT(off.collisions, 0);
+  const auto right_iiwa = std::find_if(off.pairs.begin(), off.pairs.end(), [](const auto& p) { return p.name == "right-iiwa"; });
+  ASSERT_NE(right_iiwa, off.pairs.end());
+  EXPECT_LT(right_iiwa->min_clearance_m, 0.0) << "at t = " << right_iiwa->t_min_s;
+  EXPECT_GT(right_iiwa->collision_events, 0);
 }
 
 // At a rate whose period is not whole microseconds (600 Hz: 1667 us), the cell's time base is the
