@@ -100,6 +100,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (rate_hz > 0.0) scenario->rate_hz = rate_hz;
+  if (!(cfik::cell::cell_cycles(scenario->duration_s, scenario->rate_hz) <= cfik::cell::kMaxCellCycles)) {
+    std::fprintf(stderr, "cfik_scenario_track: duration_s x --rate is more than the 360000 cycles a run records\n");
+    return 2;
+  }
   if (track_iterations > 0) scenario->track_iterations = track_iterations;
   if (fallback_iterations >= 0) scenario->track_fallback_iterations = fallback_iterations;
   std::FILE* csv = nullptr;

@@ -54,9 +54,6 @@ extern char** environ;
 
 namespace {
 
-// The longest run recorded: 10^6 cycles (5.5 h at 50 Hz, 8.3 min at 2 kHz), about 0.4 GB of rows.
-constexpr std::size_t kMaxCycles = 1000000;
-
 namespace co = cfik::hal::canopen;
 using cfik::hal::JointBus;
 using cfik::hal::Result;
@@ -272,10 +269,11 @@ int main(int argc, char** argv) {
   if (duration > 0) scenario->duration_s = duration;
   // Every cycle is a row kept in memory, reserved before the first cycle so the loop never
   // allocates; a run too long to hold is refused before any drive starts.
-  const double cycles = std::floor(scenario->duration_s * rate) + 1;
-  if (!(cycles <= static_cast<double>(kMaxCycles))) {
+  // The cell's bound (cfik_cell/scenario.hpp): it keeps every cycle in memory too.
+  const double cycles = cfik::cell::cell_cycles(scenario->duration_s, rate);
+  if (!(cycles <= cfik::cell::kMaxCellCycles)) {
     return usage("duration x rate is " + std::to_string(static_cast<long long>(cycles)) + " cycles; at most " +
-                 std::to_string(kMaxCycles) + " are recorded");
+                 std::to_string(static_cast<long long>(cfik::cell::kMaxCellCycles)) + " are recorded");
   }
   const auto n_cycles = static_cast<std::size_t>(cycles);
   const auto period_us = static_cast<std::uint64_t>(std::lround(1e6 / rate));
@@ -495,6 +493,7 @@ int main(int argc, char** argv) {
     return 3;
   }
 
+  run.bus = "arm " + arm->name + " on CANopen CSP over " + iface + " (the joint positions are the drives' feedback), the other arms on the loopback HAL";
   cfik::cell::RunResult off;
   if (with_off) off = cfik::cell::run_cell(*scenario, false);  // loopback, unpaced
   if (!cfik::cell::write_traces(run, out, error) || (with_off && !cfik::cell::write_traces(off, out + "/no_avoidance", error)) ||

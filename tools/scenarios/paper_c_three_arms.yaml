@@ -63,4 +63,4 @@ static:
   boxes:
     - {name: table, pose: {xyz: [0.95, 0.0, -0.25]}, half_extents: [0.35, 0.75, 0.20]}
   bodies:
-    - {name: baxter, model: baxter_body, set: all, ignore_arm_links_upto: 2}
+    - {name: baxter, model: baxter_body, set: all, ignore_arm_links_upto: 2, ignore_arms: [right, left]}

@@ -104,9 +104,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (rate_hz <= 0) rate_hz = base->rate_hz;
+  if (!(cfik::cell::cell_cycles(base->duration_s, rate_hz) <= cfik::cell::kMaxCellCycles)) {
+    return usage("duration_s x --rate is more than the 360000 cycles a run records");
+  }
 
-  // The scenario's own people must be on free floor, or no draw is meaningful.
-  const double check_dt_s = 1.0 / rate_hz;
+  // The scenario's own people must be on free floor, or no draw is meaningful. The cell runs on
+  // the period rounded to whole microseconds, and so does this check.
+  const double check_dt_s = std::round(1e6 / rate_hz) / 1e6;
   const cfik::cell::FreeFloorCheck own = cfik::cell::free_floor_gap(*base, check_dt_s);
   if (own.min_gap_m < 0.0) {
     std::cerr << "cfik_sweep: " << scenario_path << ": " << own.human << " overlaps " << own.obstacle << " by " << -own.min_gap_m

@@ -11,3 +11,4 @@ target_compile_definitions(cell_test_free_floor PRIVATE CFIK_SOURCE_DIR="${PROJE
 cfik_add_gtest(cell_test_track_replay SOURCES track_replay_test.cpp LIBS cfik_cell LABELS unit)
 target_compile_definitions(cell_test_track_replay PRIVATE CFIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 cfik_add_gtest(cell_test_report SOURCES report_test.cpp LIBS cfik_cell LABELS unit)
+cfik_add_gtest(cell_test_limit_check SOURCES limit_check_test.cpp LIBS cfik_cell LABELS unit)

@@ -77,10 +77,13 @@ TEST(Report, UnwritableFolderIsAnError) {
 }
 
 // A box 20 km away is outside every arm's scene bounds: each CFIK arm's scene refuses it, and
-// each arm is named in a note of its own.
+// each arm is named in a note of its own. The loader refuses such a file (coordinates beyond
+// 1 km), so the box is moved after loading: run_cell must still note it.
 TEST(Report, EveryArmWhoseSceneRefusesObstaclesIsNoted) {
-  const cfik::cell::Scenario sc = load(kHead + arm("a", "cfik", -0.5) + arm("b", "cfik", 0.5) +
-                                       "static:\n  boxes:\n    - {name: far, pose: {xyz: [20000, 0, 0]}, half_extents: [0.1, 0.1, 0.1]}\n");
+  cfik::cell::Scenario sc = load(kHead + arm("a", "cfik", -0.5) + arm("b", "cfik", 0.5) +
+                                 "static:\n  boxes:\n    - {name: far, pose: {xyz: [2, 0, 0]}, half_extents: [0.1, 0.1, 0.1]}\n");
+  ASSERT_EQ(sc.boxes.size(), 1u);
+  sc.boxes[0].pose.xyz.x() = 20000.0;
   const cfik::cell::RunResult r = cfik::cell::run_cell(sc, true);
   int a = 0, b = 0;
   for (const auto& n : r.notes) {
@@ -89,4 +92,28 @@ TEST(Report, EveryArmWhoseSceneRefusesObstaclesIsNoted) {
   }
   EXPECT_EQ(a, 1);
   EXPECT_EQ(b, 1);
+}
+
+// A body's ignore_arm_links_upto applies to the arms in ignore_arms only (before 2026-12-24 to
+// every arm: scenario C's iiwa, on its own base, was not compared with Baxter on links 0-2).
+// Both arms stand inside Baxter's torso; "a" is told to ignore every link, "c" is not.
+TEST(Report, IgnoredLinksApplyOnlyToTheListedArms) {
+  const std::string body = "static:\n  bodies:\n    - {name: b, model: baxter_body, set: all, ignore_arm_links_upto: 64, ignore_arms: [a]}\n";
+  const cfik::cell::Scenario s = load(kHead + arm("a", "plain", 0.0) + arm("c", "plain", 0.0) + body);
+  const cfik::cell::RunResult r = cfik::cell::run_cell(s, false);
+  const cfik::cell::BodyPair* ab = nullptr;
+  const cfik::cell::BodyPair* cb = nullptr;
+  for (const auto& p : r.pairs) {
+    if (p.name == "a-b") ab = &p;
+    if (p.name == "c-b") cb = &p;
+  }
+  ASSERT_NE(ab, nullptr);
+  ASSERT_NE(cb, nullptr);
+  EXPECT_EQ(ab->collision_events, 0);
+  EXPECT_TRUE(std::isinf(ab->min_clearance_m)) << "every link of a is ignored: no sphere compared";
+  EXPECT_GT(cb->collision_events, 0) << "c stands inside the torso and is compared";
+  EXPECT_LT(cb->min_clearance_m, 0.0);
+  const std::string md = cfik::cell::summary_markdown(r, nullptr);
+  EXPECT_NE(md.find("not compared: a links <= 64 against b"), std::string::npos) << md;
+  EXPECT_EQ(md.find("c links"), std::string::npos) << md;
 }

@@ -99,8 +99,8 @@ TEST(ScenarioLoader, SweepErrors) {
   const std::string base(kMinimal);
   expect_error(base + "sweep: {dx_m: [0.2, -0.1]}\n", "13", "sweep.dx_m", "lo <= hi");
   expect_error(base + "sweep: {dx_m: [0.2]}\n", "13", "sweep.dx_m", "expected 2 entries");
-  expect_error(base + "sweep: {speed: [0, 1]}\n", "13", "sweep.speed", "must be > 0");
-  expect_error(base + "sweep: {scale: [-1, 1]}\n", "13", "sweep.scale", "must be > 0");
+  expect_error(base + "sweep: {speed: [0, 1]}\n", "13", "sweep.speed[0]", "must be in [0.1, 10]");
+  expect_error(base + "sweep: {scale: [-1, 1]}\n", "13", "sweep.scale[0]", "must be in [0.3, 2]");
   expect_error(base + "sweep: {dz_m: [0, 1]}\n", "13", "sweep.dz_m", "unknown field");
   expect_error(base + "sweep: {dy_m: [a, 1]}\n", "13", "sweep.dy_m[0]", "expected a number");
   expect_error(base + "sweep: [1, 2]\n", "13", "sweep", "expected a mapping");
@@ -179,6 +179,65 @@ TEST(ScenarioLoader, ArmAndSectionValues) {
   expect_error(std::string(kMinimal) + "static:\n  bodies:\n    - {name: b, model: baxter_body, set: all, ignore_arm_links_upto: 1.0e+30}\n", "15",
                "static.bodies[0].ignore_arm_links_upto", "whole number");
 }
+// Values the cell cannot mean: each one used to be accepted (a review ran them): 1e300 s exited
+// at once with one row and "0 collisions"; a base at 1e300 m or a floor at 1e308 m gave NaN
+// clearances that read as safe; a person at 1e17 m moved by cancellation; sweep ranges of
+// +-1e308 drew infinity; a tau the solver refuses made every call invalid_input.
+TEST(ScenarioLoader, ValuesBeyondTheCellsBounds) {
+  const std::string base(kMinimal);
+  const auto top = [&](const std::string& field) { return replaced(base, "duration_s: 1\n", "duration_s: 1\n" + field + "\n"); };
+  expect_error(replaced(base, "duration_s: 1", "duration_s: 1.0e+300"), "3", "duration_s", "at most 86400 s");
+  expect_error(replaced(base, "duration_s: 1", "duration_s: 3600.01"), "3", "duration_s", "360000 cycles");
+  expect_error(top("solver: {tau_s: 1.0e+300}"), "4", "solver.tau_s", "at most 10000 s");
+  expect_error(top("solver: {gamma: 1.0e+300}"), "4", "solver.gamma", "at most 1000");
+  expect_error(replaced(base, "    mode: cfik\n", "    mode: cfik\n    base: {xyz: [1.0e+300, 0, 0]}\n"), "8", "arms[0].base.xyz[0]",
+               "must be in [-1000, 1000] m");
+  expect_error(replaced(base, "    mode: cfik\n", "    mode: cfik\n    base: {rpy: [0, 0, 1.0e+9]}\n"), "8", "arms[0].base.rpy[2]",
+               "must be in [-1000, 1000] rad");
+  expect_error(replaced(base, "{t: 0, q:", "{t: 1.0e+12, q:"), "12", "arms[0].path[0].t", "must be in [-86400, 86400] s");
+  const std::string person = "humans:\n  - name: p\n    path:\n      - {t: 0, x: X, y: 0, theta: 0}\n";
+  expect_error(base + replaced(person, "X", "1.0e+17"), "16", "humans[0].path[0].x", "must be in [-1000, 1000] m");
+  expect_error(base + replaced(person, "X", "2") + "    floor_z: 1.0e+308\n", "17", "humans[0].floor_z", "must be in [-1000, 1000] m");
+  expect_error(base + "sweep: {dx_m: [-1.0e+308, 1.0e+308]}\n", "13", "sweep.dx_m[0]", "must be in [-1000, 1000] m");
+  expect_error(base + "sweep: {speed: [1.0e-300, 1.0e-300]}\n", "13", "sweep.speed[0]", "must be in [0.1, 10]");
+  expect_error(base + "sweep: {shift_s: [0, 1.0e+9]}\n", "13", "sweep.shift_s[1]", "must be in [-86400, 86400] s");
+  expect_error(base + "sweep: {scale: [0.3, 1]}\n", "13", "sweep.scale", "must be in (0.3, 2)");  // the ends are open
+  expect_error(base + "static:\n  boxes:\n    - {name: b, pose: {xyz: [1, 0, 0]}, half_extents: [0.1, 1.0e+6, 0.1]}\n", "15",
+               "static.boxes[0].half_extents[1]", "at most 100 m");
+  expect_error(base + "static:\n  cylinders:\n    - {name: c, pose: {xyz: [1, 0, 0]}, radius: 0.1, half_length: 0}\n", "15",
+               "static.cylinders[0].half_length", "must be > 0");
+  // The edges are accepted: a run of exactly 360000 cycles and coordinates at 1000 m.
+  std::string error;
+  const auto edge = cfik::cell::load_scenario(
+      write_temp("edge.yaml", replaced(replaced(base, "duration_s: 1", "duration_s: 3599.99"), "    mode: cfik\n",
+                                       "    mode: cfik\n    base: {xyz: [1000, -1000, 0]}\n")),
+      error);
+  ASSERT_TRUE(edge.has_value()) << error;
+  EXPECT_EQ(cfik::cell::cell_cycles(edge->duration_s, edge->rate_hz), 360000.0);
+}
+
+// A directory is not a scenario (it used to abort both programs with an uncaught ios_failure).
+TEST(ScenarioLoader, DirectoryIsAnError) {
+  std::string error;
+  EXPECT_FALSE(cfik::cell::load_scenario(::testing::TempDir(), error).has_value());
+  EXPECT_NE(error.find("is a directory"), std::string::npos) << error;
+}
+
+TEST(ScenarioLoader, IgnoreArmsNamesArmsOfTheScenario) {
+  const std::string body = "static:\n  bodies:\n    - {name: b, model: baxter_body, set: all, ignore_arm_links_upto: 2, ignore_arms: LIST}\n";
+  const std::string base(kMinimal);
+  expect_error(base + replaced(body, "LIST", "[x]"), "15", "static.bodies[0].ignore_arms[0]", "no arm named 'x'");
+  expect_error(base + replaced(body, "LIST", "[a, a]"), "15", "static.bodies[0].ignore_arms[1]", "given twice");
+  expect_error(base + replaced(body, "LIST", "[]"), "15", "static.bodies[0].ignore_arms", "non-empty list");
+  expect_error(base + replaced(replaced(body, "ignore_arm_links_upto: 2, ", ""), "LIST", "[a]"), "15", "static.bodies[0].ignore_arms",
+               "needs ignore_arm_links_upto");
+  std::string error;
+  const auto s = cfik::cell::load_scenario(write_temp("ignore.yaml", base + replaced(body, "LIST", "[a]")), error);
+  ASSERT_TRUE(s.has_value()) << error;
+  ASSERT_EQ(s->bodies.size(), 1u);
+  EXPECT_EQ(s->bodies[0].ignore_arms, std::vector<std::string>{"a"});
+}
+
 TEST(ScenarioLoader, MissingFile) {
   std::string error;
   EXPECT_FALSE(cfik::cell::load_scenario("/nonexistent/x.yaml", error).has_value());

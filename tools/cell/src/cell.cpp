@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "cfik_cell/geometry.hpp"
+#include "cfik_cell/limit_check.hpp"
 
 namespace cfik::cell {
 namespace {
@@ -41,6 +42,15 @@ void spheres_at(const ArmRuntime& a, const SphereSetView& set, const std::vector
   sphere_centres(set, X_BL, out_W);
 }
 
+// The links of `arm` the report does not compare with `body` (-1: none).
+int ignored_links_upto(const BodySpec& body, const std::string& arm) {
+  if (body.ignore_arms.empty()) return body.ignore_arm_links_upto;
+  for (const auto& a : body.ignore_arms) {
+    if (a == arm) return body.ignore_arm_links_upto;
+  }
+  return -1;
+}
+
 double median(std::vector<double> v) {
   if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
   std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
@@ -62,7 +72,11 @@ RunResult run_cell(const Scenario& sc, bool avoidance, const std::function<void(
   // such as 600 Hz (1667 us). Exact for every rate whose period is whole microseconds.
   const auto period_us = static_cast<std::uint32_t>(std::lround(1e6 / sc.rate_hz));
   const double dt = static_cast<double>(period_us) / 1e6;
-  const auto n_cycles = static_cast<std::size_t>(std::floor(sc.duration_s * 1e6 / static_cast<double>(period_us))) + 1;
+  const double cycles = cell_cycles(sc.duration_s, sc.rate_hz);
+  // The programs check this before they call (a scenario from the loader always passes); the
+  // cast below is undefined for a count beyond size_t, so it is not left to chance.
+  if (!(cycles >= 1.0 && cycles <= kMaxCellCycles)) throw std::invalid_argument("run_cell: duration_s x rate_hz is out of range");
+  const auto n_cycles = static_cast<std::size_t>(cycles);
 
   std::vector<ArmRuntime> arms(sc.arms.size());
   for (std::size_t i = 0; i < sc.arms.size(); ++i) {
@@ -98,6 +112,7 @@ RunResult run_cell(const Scenario& sc, bool avoidance, const std::function<void(
     a.q_prev = a.spec->start_q;
     spheres_at(a, *a.avoid, a.q_prev, a.published_W);
     res.arm_names.push_back(a.spec->name);
+    res.clearance_sets.push_back(a.spec->name + ": " + a.spec->clearance_set);
   }
   res.arm_traces.resize(arms.size());
 
@@ -105,6 +120,7 @@ RunResult run_cell(const Scenario& sc, bool avoidance, const std::function<void(
   for (const auto& h : sc.humans) {
     humans.emplace_back(h, *find_body_set("human", h.avoidance_set), *find_body_set("human", h.clearance_set));
     res.human_names.push_back(h.name);
+    res.clearance_sets.push_back(h.name + ": " + h.clearance_set);
   }
   res.human_placements.resize(humans.size());
 
@@ -114,6 +130,11 @@ RunResult run_cell(const Scenario& sc, bool avoidance, const std::function<void(
     const SphereSetView* set = find_body_set(sc.bodies[b].model, sc.bodies[b].set);
     std::vector<Eigen::Isometry3d> X(1, sc.bodies[b].pose.isometry());
     sphere_centres(*set, X, bodies[b].spheres_W);
+    res.clearance_sets.push_back(sc.bodies[b].name + ": " + sc.bodies[b].set);
+    for (const auto& arm : sc.arms) {
+      const int upto = ignored_links_upto(sc.bodies[b], arm.name);
+      if (upto >= 0) res.clearance_ignored.push_back(arm.name + " links <= " + std::to_string(upto) + " against " + sc.bodies[b].name);
+    }
   }
 
   for (const auto& b : sc.boxes) {
@@ -222,11 +243,10 @@ RunResult run_cell(const Scenario& sc, bool avoidance, const std::function<void(
       res.max_ee_error_m = std::max(res.max_ee_error_m, row.ee_error_m);
       for (int j = 0; j < a.info->dof; ++j) {
         const auto uj = static_cast<std::size_t>(j);
-        // A quantised reading is within half a count of the truth: one count on a difference.
         const double res_rad = uj < a.spec->position_resolution_rad.size() ? a.spec->position_resolution_rad[uj] : 0.0;
-        const bool outside = q[uj] < a.info->q_min[uj] - 1e-9 - 0.5 * res_rad || q[uj] > a.info->q_max[uj] + 1e-9 + 0.5 * res_rad;
-        const bool too_fast = std::abs(q[uj] - a.q_prev[uj]) > a.info->v_max[uj] * dt * (1.0 + 1e-9) + 1e-12 + res_rad;
-        if (outside || too_fast) ++res.limit_violations;
+        const JointCycle jc{q[uj], a.q_prev[uj], out.q_command[uj], out.hold};
+        const JointBounds jb{a.info->q_min[uj], a.info->q_max[uj], a.info->v_max[uj], res_rad};
+        if (violates_limits(jc, jb, dt)) ++res.limit_violations;
       }
       a.q_prev = q;
       res.arm_traces[i].push_back(std::move(row));
@@ -249,11 +269,18 @@ RunResult run_cell(const Scenario& sc, bool avoidance, const std::function<void(
         p.min_clearance_m = c;
         p.t_min_s = t;
       }
-      if (c < 0.0) {
+      // A clearance that is not a number proves nothing: it counts as a collision (the loader's
+      // bounds should make it impossible; this keeps it from ever reading as safe).
+      const bool colliding = !(c >= 0.0);
+      if (std::isnan(c) && !p.nan_noted) {
+        res.notes.push_back("the clearance of " + p.name + " is not a number at t = " + std::to_string(t) + " s: counted as a collision");
+        p.nan_noted = true;
+      }
+      if (colliding) {
         ++p.collision_cycles;
         if (!p.in_collision) ++p.collision_events;
       }
-      p.in_collision = c < 0.0;
+      p.in_collision = colliding;
       row.push_back(c);
     };
     auto min_sets = [](const std::vector<Sphere>& a, const std::vector<Sphere>& b, int ignore_a_upto) {
@@ -279,7 +306,7 @@ RunResult run_cell(const Scenario& sc, bool avoidance, const std::function<void(
         }
         record(m);
       }
-      for (const auto& b : bodies) record(min_sets(arm_clear[i], b.spheres_W, b.spec->ignore_arm_links_upto));
+      for (const auto& b : bodies) record(min_sets(arm_clear[i], b.spheres_W, ignored_links_upto(*b.spec, sc.arms[i].name)));
     }
     res.times.push_back(t);
     res.clearance.push_back(std::move(row));

@@ -148,9 +148,16 @@ std::string summary_json(const RunResult& run, const RunResult* off) {
 std::string summary_markdown(const RunResult& run, const RunResult* off) {
   std::ostringstream m;
   m << "# " << run.scenario << "\n\n";
-  m << run.arm_names.size() << " arm(s), " << json_number(run.duration_s) << " s at " << json_number(run.rate_hz) << " Hz, loopback HAL. "
-    << "Clearance is the exact distance between the dense sphere sets (and the static shapes), "
-    << "sampled every control cycle, computed independently of the solver's psi.\n\n";
+  auto list = [](const std::vector<std::string>& v) {
+    std::string s;
+    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + v[i];
+    return s;
+  };
+  m << run.arm_names.size() << " arm(s), " << json_number(run.duration_s) << " s at " << json_number(run.rate_hz) << " Hz, " << run.bus << ". "
+    << "Clearance is the exact distance between the sphere sets (" << list(run.clearance_sets) << ") and the static shapes "
+    << "at each control cycle (not between cycles), computed independently of the solver's psi";
+  if (!run.clearance_ignored.empty()) m << "; not compared: " << list(run.clearance_ignored) << " (an arm's own mount)";
+  m << ".\n\n";
   m << "| metric | " << (run.avoidance ? "CFIK on" : "CFIK off") << (off ? " | CFIK off (same scenario)" : "") << " |\n";
   m << "|---|---|" << (off ? "---|" : "") << "\n";
   auto row = [&](const std::string& name, auto get) {

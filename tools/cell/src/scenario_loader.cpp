@@ -1,6 +1,7 @@
 // Scenario YAML -> Scenario, with "FILE:LINE: field: message" errors. yaml-cpp throws; every
 // exception stops here and becomes an error string.
 #include <cmath>
+#include <filesystem>
 #include <initializer_list>
 #include <set>
 #include <sstream>
@@ -75,6 +76,24 @@ int integer(const YAML::Node& n, const std::string& field, int lo, int hi) {
   return static_cast<int>(v);
 }
 
+// A number in [lo, hi]; `unit` names the unit in the message.
+double number_in(const YAML::Node& n, const std::string& field, double lo, double hi, const char* unit) {
+  const double v = number(n, field);
+  if (!(v >= lo && v <= hi)) {
+    std::ostringstream os;
+    os << "must be in [" << lo << ", " << hi << "]" << (unit[0] != '\0' ? " " : "") << unit;
+    fail(n, field, os.str());
+  }
+  return v;
+}
+
+// A length (m) in (0, kMaxSizeM].
+double size(const YAML::Node& n, const std::string& field) {
+  const double v = number(n, field);
+  if (!(v > 0.0 && v <= kMaxSizeM)) fail(n, field, "must be > 0 and at most " + std::to_string(static_cast<int>(kMaxSizeM)) + " m");
+  return v;
+}
+
 double number_or(const YAML::Node& parent, const char* key, double fallback, const std::string& field) {
   YAML::Node n = parent[key];
   return n ? number(n, field + "." + key) : fallback;
@@ -107,18 +126,23 @@ std::vector<double> numbers(const YAML::Node& n, const std::string& field, std::
   return out;
 }
 
-Eigen::Vector3d vec3(const YAML::Node& n, const std::string& field) {
+Eigen::Vector3d vec3(const YAML::Node& n, const std::string& field, double bound, const char* unit) {
   const std::vector<double> v = numbers(n, field, 3);
+  for (std::size_t i = 0; i < 3; ++i) number_in(n[i], field + "[" + std::to_string(i) + "]", -bound, bound, unit);
   return {v[0], v[1], v[2]};
 }
+
+double coordinate(const YAML::Node& n, const std::string& field) { return number_in(n, field, -kMaxCoordinateM, kMaxCoordinateM, "m"); }
+double angle(const YAML::Node& n, const std::string& field) { return number_in(n, field, -kMaxAngleRad, kMaxAngleRad, "rad"); }
+double waypoint_time(const YAML::Node& n, const std::string& field) { return number_in(n, field, -kMaxTimeS, kMaxTimeS, "s"); }
 
 // `waypoint`: the pose is part of a path waypoint, whose keys its caller checks (t too).
 PoseSpec pose(const YAML::Node& n, const std::string& field, bool waypoint = false) {
   if (!n.IsMap()) fail(n, field, "expected a mapping {xyz: [..], rpy: [..]}");
   if (!waypoint) check_map(n, field, {"xyz", "rpy"});
   PoseSpec p;
-  if (n["xyz"]) p.xyz = vec3(n["xyz"], field + ".xyz");
-  if (n["rpy"]) p.rpy = vec3(n["rpy"], field + ".rpy");
+  if (n["xyz"]) p.xyz = vec3(n["xyz"], field + ".xyz", kMaxCoordinateM, "m");
+  if (n["rpy"]) p.rpy = vec3(n["rpy"], field + ".rpy", kMaxAngleRad, "rad");
   return p;
 }
 
@@ -157,7 +181,7 @@ ArmSpec arm(const YAML::Node& n, const std::string& field) {
   a.lag_s = number_or(n, "lag_s", 0.0, field);
   if (!(a.lag_s >= 0 && a.lag_s <= 10)) fail(n["lag_s"], field + ".lag_s", "must be in [0, 10] s");
   a.max_ee_error_m = number_or(n, "max_ee_error_m", a.max_ee_error_m, field);
-  if (!(a.max_ee_error_m > 0)) fail(n["max_ee_error_m"], field + ".max_ee_error_m", "must be > 0");
+  if (!(a.max_ee_error_m > 0 && a.max_ee_error_m <= kMaxCoordinateM)) fail(n["max_ee_error_m"], field + ".max_ee_error_m", "must be > 0 and at most 1000 m");
   const YAML::Node path = need(n, "path", field);
   if (!path.IsSequence() || path.size() == 0) fail(path, field + ".path", "expected a non-empty list of waypoints");
   std::vector<double> times;
@@ -165,7 +189,7 @@ ArmSpec arm(const YAML::Node& n, const std::string& field) {
     const std::string wf = field + ".path[" + std::to_string(i) + "]";
     Waypoint w;
     check_map(path[i], wf, {"t", "q", "xyz", "rpy"});
-    w.t_s = number(need(path[i], "t", wf), wf + ".t");
+    w.t_s = waypoint_time(need(path[i], "t", wf), wf + ".t");
     if (path[i]["q"] && (path[i]["xyz"] || path[i]["rpy"])) fail(path[i], wf, "a waypoint has either q or xyz / rpy, not both");
     if (path[i]["q"]) {
       w.q = numbers(path[i]["q"], wf + ".q", static_cast<std::size_t>(info->dof));
@@ -196,9 +220,9 @@ HumanSpec human(const YAML::Node& n, const std::string& field) {
   for (const std::string* s : {&h.avoidance_set, &h.clearance_set}) {
     if (*s != "coarse" && *s != "detailed") fail(n, field, "human sphere sets are 'coarse' or 'detailed', got '" + *s + "'");
   }
-  h.floor_z_m = number_or(n, "floor_z", h.floor_z_m, field);
+  if (n["floor_z"]) h.floor_z_m = coordinate(n["floor_z"], field + ".floor_z");
   h.scale = number_or(n, "scale", 1.0, field);
-  if (!(h.scale > 0.3 && h.scale < 2.0)) fail(n["scale"], field + ".scale", "must be in (0.3, 2)");
+  if (!(h.scale > kMinHumanScale && h.scale < kMaxHumanScale)) fail(n["scale"], field + ".scale", "must be in (0.3, 2)");
   const YAML::Node path = need(n, "path", field);
   if (!path.IsSequence() || path.size() == 0) fail(path, field + ".path", "expected a non-empty list of waypoints");
   std::vector<double> times;
@@ -206,10 +230,10 @@ HumanSpec human(const YAML::Node& n, const std::string& field) {
     const std::string wf = field + ".path[" + std::to_string(i) + "]";
     HumanWaypoint w;
     check_map(path[i], wf, {"t", "x", "y", "theta"});
-    w.t_s = number(need(path[i], "t", wf), wf + ".t");
-    w.x_m = number(need(path[i], "x", wf), wf + ".x");
-    w.y_m = number(need(path[i], "y", wf), wf + ".y");
-    w.theta_rad = number(need(path[i], "theta", wf), wf + ".theta");
+    w.t_s = waypoint_time(need(path[i], "t", wf), wf + ".t");
+    w.x_m = coordinate(need(path[i], "x", wf), wf + ".x");
+    w.y_m = coordinate(need(path[i], "y", wf), wf + ".y");
+    w.theta_rad = angle(need(path[i], "theta", wf), wf + ".theta");
     times.push_back(w.t_s);
     h.path.push_back(w);
   }
@@ -217,14 +241,15 @@ HumanSpec human(const YAML::Node& n, const std::string& field) {
   return h;
 }
 
-// A [lo, hi] pair of the sweep block; `positive`: both ends must be > 0 (factors).
-Range range(const YAML::Node& parent, const char* key, Range fallback, bool positive) {
+// A [lo, hi] pair of the sweep block, both ends in [min, max] (a draw lo + u (hi - lo) must stay
+// finite and mean something: dx_m [-1e308, 1e308] placed the person at infinity).
+Range range(const YAML::Node& parent, const char* key, Range fallback, double min, double max, const char* unit) {
   const std::string field = std::string("sweep.") + key;
   YAML::Node n = parent[key];
   if (!n) return fallback;
   const std::vector<double> v = numbers(n, field, 2);
+  for (std::size_t i = 0; i < 2; ++i) number_in(n[i], field + "[" + std::to_string(i) + "]", min, max, unit);
   if (v[0] > v[1]) fail(n, field, "expected [lo, hi] with lo <= hi");
-  if (positive && !(v[0] > 0.0)) fail(n, field, "must be > 0");
   return {v[0], v[1]};
 }
 
@@ -232,13 +257,15 @@ SweepSpec sweep_spec(const YAML::Node& n) {
   check_map(n, "sweep", {"dx_m", "dy_m", "speed", "shift_s", "scale", "arm_time_scale", "arm_shift_s"});
   SweepSpec d;
   SweepSpec s;
-  s.dx_m = range(n, "dx_m", d.dx_m, false);
-  s.dy_m = range(n, "dy_m", d.dy_m, false);
-  s.speed = range(n, "speed", d.speed, true);
-  s.shift_s = range(n, "shift_s", d.shift_s, false);
-  s.scale = range(n, "scale", d.scale, true);
-  s.arm_time_scale = range(n, "arm_time_scale", d.arm_time_scale, true);
-  s.arm_shift_s = range(n, "arm_shift_s", d.arm_shift_s, false);
+  s.dx_m = range(n, "dx_m", d.dx_m, -kMaxCoordinateM, kMaxCoordinateM, "m");
+  s.dy_m = range(n, "dy_m", d.dy_m, -kMaxCoordinateM, kMaxCoordinateM, "m");
+  s.speed = range(n, "speed", d.speed, kMinSweepFactor, kMaxSweepFactor, "");
+  s.shift_s = range(n, "shift_s", d.shift_s, -kMaxTimeS, kMaxTimeS, "s");
+  // The draw replaces humans[].scale, so it has that field's range.
+  s.scale = range(n, "scale", d.scale, kMinHumanScale, kMaxHumanScale, "");
+  if (!(s.scale.lo > kMinHumanScale && s.scale.hi < kMaxHumanScale)) fail(n["scale"], "sweep.scale", "must be in (0.3, 2)");
+  s.arm_time_scale = range(n, "arm_time_scale", d.arm_time_scale, kMinSweepFactor, kMaxSweepFactor, "");
+  s.arm_shift_s = range(n, "arm_shift_s", d.arm_shift_s, -kMaxTimeS, kMaxTimeS, "s");
   return s;
 }
 
@@ -251,7 +278,10 @@ Scenario scenario(const YAML::Node& root) {
   s.rate_hz = number(need(root, "rate_hz", ""), "rate_hz");
   if (!(s.rate_hz >= kMinRateHz && s.rate_hz <= kMaxRateHz)) fail(root["rate_hz"], "rate_hz", "must be in [1, 10000]");
   s.duration_s = number(need(root, "duration_s", ""), "duration_s");
-  if (!(s.duration_s > 0.0)) fail(root["duration_s"], "duration_s", "must be > 0");
+  if (!(s.duration_s > 0.0 && s.duration_s <= kMaxTimeS)) fail(root["duration_s"], "duration_s", "must be > 0 and at most 86400 s");
+  if (!(cell_cycles(s.duration_s, s.rate_hz) <= kMaxCellCycles)) {
+    fail(root["duration_s"], "duration_s", "duration_s x rate_hz is more than the 360000 cycles a run records");
+  }
   if (YAML::Node p = root["solver"]) {
     check_map(p, "solver",
               {"tau_s", "gamma", "margin_m", "track_iterations", "track_fallback_iterations", "track_warm_start", "track_warm_beta"});
@@ -259,8 +289,8 @@ Scenario scenario(const YAML::Node& root) {
     s.gamma = number_or(p, "gamma", s.gamma, "solver");
     s.margin_m = number_or(p, "margin_m", s.margin_m, "solver");
     // The solver refuses (invalid_input on every call) what these ranges leave out.
-    if (!(s.tau_s > 0)) fail(p["tau_s"], "solver.tau_s", "must be > 0");
-    if (!(s.gamma > 0)) fail(p["gamma"], "solver.gamma", "must be > 0");
+    if (!(s.tau_s > 0 && s.tau_s <= kMaxTauS)) fail(p["tau_s"], "solver.tau_s", "must be > 0 and at most 10000 s");
+    if (!(s.gamma > 0 && s.gamma <= 1000)) fail(p["gamma"], "solver.gamma", "must be > 0 and at most 1000");
     if (!(s.margin_m >= 0 && s.margin_m <= 1)) fail(p["margin_m"], "solver.margin_m", "must be in [0, 1] m");
     if (p["track_iterations"]) s.track_iterations = integer(p["track_iterations"], "solver.track_iterations", 1, kMaxTrackIterations);
     if (p["track_fallback_iterations"]) {
@@ -314,8 +344,9 @@ Scenario scenario(const YAML::Node& root) {
         BoxSpec b;
         b.name = identifier(need(boxes[i], "name", f), f + ".name");
         b.pose = pose(need(boxes[i], "pose", f), f + ".pose");
-        b.half_extents_m = vec3(need(boxes[i], "half_extents", f), f + ".half_extents");
-        if (b.half_extents_m.minCoeff() <= 0) fail(boxes[i]["half_extents"], f + ".half_extents", "must be > 0");
+        const YAML::Node he = need(boxes[i], "half_extents", f);
+        (void)numbers(he, f + ".half_extents", 3);
+        for (std::size_t k = 0; k < 3; ++k) b.half_extents_m[static_cast<Eigen::Index>(k)] = size(he[k], f + ".half_extents[" + std::to_string(k) + "]");
         unique(boxes[i], b.name, f);
         s.boxes.push_back(b);
       }
@@ -328,9 +359,8 @@ Scenario scenario(const YAML::Node& root) {
         CylinderSpec c;
         c.name = identifier(need(cyl[i], "name", f), f + ".name");
         c.pose = pose(need(cyl[i], "pose", f), f + ".pose");
-        c.radius_m = number(need(cyl[i], "radius", f), f + ".radius");
-        c.half_length_m = number(need(cyl[i], "half_length", f), f + ".half_length");
-        if (c.radius_m <= 0 || c.half_length_m <= 0) fail(cyl[i], f, "radius and half_length must be > 0");
+        c.radius_m = size(need(cyl[i], "radius", f), f + ".radius");
+        c.half_length_m = size(need(cyl[i], "half_length", f), f + ".half_length");
         unique(cyl[i], c.name, f);
         s.cylinders.push_back(c);
       }
@@ -339,7 +369,7 @@ Scenario scenario(const YAML::Node& root) {
       require_list(bodies, "static.bodies");
       for (std::size_t i = 0; i < bodies.size(); ++i) {
         const std::string f = "static.bodies[" + std::to_string(i) + "]";
-        check_map(bodies[i], f, {"name", "model", "set", "pose", "ignore_arm_links_upto"});
+        check_map(bodies[i], f, {"name", "model", "set", "pose", "ignore_arm_links_upto", "ignore_arms"});
         BodySpec b;
         b.name = identifier(need(bodies[i], "name", f), f + ".name");
         b.model = text(need(bodies[i], "model", f), f + ".model");
@@ -348,6 +378,21 @@ Scenario scenario(const YAML::Node& root) {
         if (bodies[i]["pose"]) b.pose = pose(bodies[i]["pose"], f + ".pose");
         if (bodies[i]["ignore_arm_links_upto"]) {
           b.ignore_arm_links_upto = integer(bodies[i]["ignore_arm_links_upto"], f + ".ignore_arm_links_upto", -1, 64);
+        }
+        if (YAML::Node ia = bodies[i]["ignore_arms"]) {
+          if (!bodies[i]["ignore_arm_links_upto"]) fail(ia, f + ".ignore_arms", "needs ignore_arm_links_upto");
+          if (!ia.IsSequence() || ia.size() == 0) fail(ia, f + ".ignore_arms", "expected a non-empty list of arm names");
+          for (std::size_t k = 0; k < ia.size(); ++k) {
+            const std::string af = f + ".ignore_arms[" + std::to_string(k) + "]";
+            const std::string name = identifier(ia[k], af);
+            bool known = false;
+            for (const auto& a : s.arms) known = known || a.name == name;
+            if (!known) fail(ia[k], af, "no arm named '" + name + "'");
+            for (const auto& seen : b.ignore_arms) {
+              if (seen == name) fail(ia[k], af, "'" + name + "' given twice");
+            }
+            b.ignore_arms.push_back(name);
+          }
         }
         unique(bodies[i], b.name, f);
         s.bodies.push_back(b);
@@ -369,6 +414,11 @@ Eigen::Isometry3d PoseSpec::isometry() const {
 }
 
 std::optional<Scenario> load_scenario(const std::string& path, std::string& error) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    error = path + ": is a directory, not a scenario file";
+    return std::nullopt;
+  }
   try {
     const YAML::Node root = YAML::LoadFile(path);
     return scenario(root);
@@ -380,6 +430,9 @@ std::optional<Scenario> load_scenario(const std::string& path, std::string& erro
     error = path + ":" + std::to_string(e.mark.line + 1) + ": yaml: " + e.msg;
   } catch (const YAML::Exception& e) {
     error = path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg;
+  } catch (const std::exception& e) {
+    // yaml-cpp reads through a stream, which can throw (a FIFO closed early, an I/O error).
+    error = path + ": cannot read the file (" + e.what() + ")";
   }
   return std::nullopt;
 }

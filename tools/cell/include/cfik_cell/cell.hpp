@@ -33,10 +33,11 @@ struct ArmTraceRow {
 struct BodyPair {
   std::string name;  ///< "right-person", "right-left", "right-table", ...
   double min_clearance_m = std::numeric_limits<double>::infinity();  ///< +inf: no sphere was compared
-  double t_min_s = 0.0;
-  int collision_events = 0;  ///< entries into overlap
+  double t_min_s = std::numeric_limits<double>::quiet_NaN();  ///< NaN: no finite sample
+  int collision_events = 0;  ///< entries into overlap (a clearance that is NaN counts as overlap)
   int collision_cycles = 0;
   bool in_collision = false;
+  bool nan_noted = false;
 };
 
 /// A static obstacle seen from above, for the report's top view: the xy of a box's 8 corners,
@@ -60,6 +61,9 @@ struct RunResult {
   std::vector<double> times;
   std::vector<std::vector<double>> clearance;  ///< [cycle][pair]
   int collisions = 0;
+  /// Cycles x joints where the true position was outside a limit or moved more than v_max dt,
+  /// or the command was outside a limit, or a fresh (non-hold) command was more than v_max dt
+  /// from the reading.
   int limit_violations = 0;
   int holds = 0;
   double min_clearance_m = std::numeric_limits<double>::infinity();  ///< over the pairs; +inf: none
@@ -68,6 +72,11 @@ struct RunResult {
   /// the same arms, with avoidance off); NaN when the scenario has none.
   double step_us_median = std::numeric_limits<double>::quiet_NaN(), step_us_max = std::numeric_limits<double>::quiet_NaN();
   std::vector<std::string> notes;  ///< scene capacity overflows and the like
+  /// What the report says the run was on: "loopback HAL" from run_cell; cfik_can_run names its bus.
+  std::string bus = "loopback HAL";
+  /// The sphere sets the clearance was measured with ("right: dense", "person: detailed") and
+  /// the links it left out ("right links <= 2 against baxter"), for the report.
+  std::vector<std::string> clearance_sets, clearance_ignored;
 };
 
 /// Gives an arm a joint bus other than the loopback (e.g. CANopen over vcan0); returning null

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -80,6 +81,8 @@ struct BodySpec {
   /// construction). -1 = ignore none. The solver sees the whole body; pick an avoidance set
   /// that does not touch it by construction (Baxter: arm_gripper).
   int ignore_arm_links_upto = -1;
+  /// The arms ignore_arm_links_upto applies to (the ones mounted on this body); empty: every arm.
+  std::vector<std::string> ignore_arms;
 };
 
 /// A closed interval [lo, hi] that cfik_sweep draws uniformly from.
@@ -99,6 +102,31 @@ struct SweepSpec {
 /// The ranges the loader accepts for rate_hz and the solver budgets; the programs that override
 /// them on the command line (cfik_sweep --rate, cfik_scenario_track) check the same ranges.
 inline constexpr double kMinRateHz = 1.0, kMaxRateHz = 10000.0;
+/// Bounds far beyond any cell, within which every computation of the cell and the solver stays
+/// exact enough (a person at x = 1e17 m moved by cancellation; a base at 1e300 m gave NaN
+/// clearances that read as safe). Positions and offsets (m), sizes (m), times (s), angles (rad).
+inline constexpr double kMaxCoordinateM = 1000.0;
+inline constexpr double kMaxSizeM = 100.0;
+inline constexpr double kMaxTimeS = 86400.0;   ///< duration_s, waypoint times, sweep shifts
+inline constexpr double kMaxAngleRad = 1000.0;
+/// The longest run the cell records: every cycle keeps a row per arm and the clearance of every
+/// pair in memory (about 1.8 kB per cycle for scenario A), so this is about 0.7 GB; one hour at
+/// 100 Hz, six minutes at 1 kHz. duration_s x rate_hz beyond it is refused.
+inline constexpr double kMaxCellCycles = 360000.0;
+/// sweep: speed and arm_time_scale factors in [kMinSweepFactor, kMaxSweepFactor]; humans[].scale
+/// (and sweep.scale, which replaces it) in the open interval (kMinHumanScale, kMaxHumanScale).
+inline constexpr double kMinSweepFactor = 0.1, kMaxSweepFactor = 10.0;
+inline constexpr double kMinHumanScale = 0.3, kMaxHumanScale = 2.0;
+/// The solver's own bound on tau (cfik/solver/validate.hpp refuses larger ones on every call).
+inline constexpr double kMaxTauS = 1e4;
+
+/// The cycles a run of `duration_s` at `rate_hz` has: the cell runs on the period rounded to
+/// whole microseconds. Both must be in range (the loader's checks), otherwise the result is
+/// meaningless.
+inline double cell_cycles(double duration_s, double rate_hz) {
+  const double period_us = std::round(1e6 / rate_hz);
+  return std::floor(duration_s * 1e6 / period_us) + 1.0;
+}
 inline constexpr int kMaxTrackIterations = 1000;          ///< solver.track_iterations: 1 to this
 inline constexpr int kMaxTrackFallbackIterations = 1000;  ///< solver.track_fallback_iterations: 0 to this
 
