@@ -30,6 +30,12 @@ include(CfikSanitizers)
 include(CfikTesting)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# model_gen and the Python tests need PyYAML and Jinja2. tools/demo and tools/test install them as
+# Debian packages, which only the system interpreter sees; a python3 earlier on PATH (pyenv, a
+# venv) may not have them. So the system one is preferred; -DPython3_EXECUTABLE=... picks another.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 add_subdirectory(model_gen)

@@ -15,17 +15,22 @@ cfik_install_packages() {
   local missing
   missing=$(cfik_missing_packages "$@")
   [ -z "$missing" ] && return 0
-  local sudo=""
+  local sudo=()
   if [ "$(id -u)" -ne 0 ]; then
     command -v sudo >/dev/null || { echo "error: need root (or sudo) to install: $missing" >&2; return 1; }
-    sudo="sudo"
+    # At a terminal sudo may ask for the password; without one (CI, a pipe) it must not wait.
+    if [ -t 0 ]; then sudo=(sudo); else sudo=(sudo -n); fi
+    "${sudo[@]}" true || { echo "error: need root (or sudo) to install: $missing" >&2; return 1; }
   fi
+  # A freshly booted machine often runs apt-daily or unattended-upgrades: wait for the dpkg lock
+  # (up to 10 min) instead of failing at once.
+  local apt=(env DEBIAN_FRONTEND=noninteractive apt-get -o DPkg::Lock::Timeout=600)
   echo "== installing missing packages: $missing"
   # shellcheck disable=SC2086
-  if ! $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $missing; then
-    $sudo apt-get update -q
+  if ! "${sudo[@]}" "${apt[@]}" install -y -q --no-install-recommends $missing; then
+    "${sudo[@]}" "${apt[@]}" update -q
     # shellcheck disable=SC2086
-    $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $missing
+    "${sudo[@]}" "${apt[@]}" install -y -q --no-install-recommends $missing
   fi
 }
 
