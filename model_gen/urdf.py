@@ -151,8 +151,10 @@ def import_chain(urdf_path, root, tip, out_path, name=None):
             spheres.append((f"{l.get('name')}_{i}", frame, c, radius))
 
     lines = [
-        f"# Imported by 'python3 -m model_gen import-urdf' from {urdf_path}",
-        f"# chain: {root} -> {tip}. Edit freely; add sphere sets that cover the links.",
+        # Quoted like every other value: a path or link name with a line break in it would
+        # otherwise end the comment and write a YAML line of its own.
+        f"# Imported by 'python3 -m model_gen import-urdf' from {_q(urdf_path)}",
+        f"# chain: {_q(root)} -> {_q(tip)}. Edit freely; add sphere sets that cover the links.",
         f"name: {_q(name)}",
         "kind: arm",
         "convention: chain",

@@ -591,6 +591,18 @@ class ImportUrdfErrors(_GeneratorCase):
         self.assertEqual(gen.returncode, 2, gen.stderr)
         self.assertIn("j1 #x", gen.stderr)
 
+    def test_a_line_break_in_the_path_stays_in_the_comment(self):
+        # The header comment named the URDF path verbatim: a path with a line break in it wrote
+        # a YAML line of its own ("evil: 1" became a top-level field of the model file).
+        _, out, proc = self.import_text(URDF, "x\nevil: 1", os.path.join(self.tmp, "model.yaml"))
+        self.assertEqual(proc.returncode, 0, proc.stderr)
+        with open(out, encoding="utf-8") as f:
+            text = f.read()
+        import yaml  # the generator's own dependency
+
+        self.assertNotIn("evil", yaml.safe_load(text))
+        self.assertIn("\\nevil: 1", text.splitlines()[0])
+
     def test_small_numbers_round_trip(self):
         # 5e-05 is text to a YAML 1.1 reader: the importer writes 5.0e-05.
         _, out, proc = self.import_text(URDF.replace('<origin xyz="0 0 0.2"', '<origin xyz="0 0.00005 0.2"'), "small")
