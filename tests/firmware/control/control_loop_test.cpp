@@ -5,7 +5,8 @@
 //
 // Expected values come from the HAL's documented behaviour (the loopback's one-cycle delay and
 // fault semantics, SimulatedClock) and from the generated FK / sphere centres evaluated at the
-// bus's true joint positions, never from the loop's own report of what it achieved.
+// bus's true joint positions (the final pose of the convergence tests from the independent DH
+// FK of tests/firmware/solver), never from the loop's own report of what it achieved.
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -22,6 +23,7 @@
 #include "cfik_hal/clock.hpp"
 #include "cfik_hal/joint_bus.hpp"
 #include "cfik_hal/loopback/loopback_bus.hpp"
+#include "../solver/solver_testing.hpp"  // cfik_test::independent_fk
 
 namespace {
 
@@ -78,6 +80,9 @@ Eigen::Matrix4d fk(const Q& q) {
   iw::ee_pose(q, X_BE);
   return X_BE;
 }
+/// X_BE of q by plain DH products of the model's constants (tests/firmware/solver): the ground
+/// truth of the final pose checks, independent of the generated FK the solver runs on.
+Eigen::Matrix4d independent_fk(const Q& q) { return cfik_test::independent_fk<cfik_test::IiwaD>(q); }
 
 cfik::Target<double> target_of(const Q& q) {
   const Eigen::Matrix4d X_BT = fk(q);
@@ -205,9 +210,10 @@ TEST(ControlLoop, ConvergesOnALoopbackBusWithinPositionAndVelocityLimits) {
   EXPECT_GE(first_converged + 1, std::ceil(pos_err_m(X_BT, fk(start_q())) / step_bound_m));
   RecordProperty("first_converged_cycle", first_converged);
 
-  // Ground truth: the pose at the bus's true joint positions, by the generated FK. The solver
-  // converges at 1e-6 per axis and 1e-6 rad.
-  const Eigen::Matrix4d X_BE = fk(rig.actual());
+  // Ground truth: the pose at the bus's true joint positions, by the independent FK (the target
+  // X_BT is the generated FK's pose of goal_q, as the loop was told). The solver converges at
+  // 1e-6 per axis and 1e-6 rad.
+  const Eigen::Matrix4d X_BE = independent_fk(rig.actual());
   EXPECT_LT(pos_err_m(X_BT, X_BE), 1e-5);
   EXPECT_LT(rot_err_rad(X_BT, X_BE), 1e-5);
   EXPECT_TRUE(inside_limits(rig.actual()));
@@ -319,7 +325,7 @@ TEST(ControlLoop, BusFaultHoldsTheLastCommandNamesTheJointAndResumesAfterClearin
     converged = rep.status == cfik::Status::converged;
   }
   EXPECT_TRUE(converged);
-  const Eigen::Matrix4d X_BE = fk(rig.actual());
+  const Eigen::Matrix4d X_BE = independent_fk(rig.actual());  // ground truth, as in Converges...()
   EXPECT_LT(pos_err_m(X_BT, X_BE), 1e-5);
   EXPECT_LT(rot_err_rad(X_BT, X_BE), 1e-5);
   EXPECT_EQ(rig.loop.counters().holds, c3.holds);
@@ -1132,7 +1138,7 @@ TEST(ControlLoop, WarmStartedLoopConvergesWithinPositionAndVelocityLimits) {
       // One more cycle so that the bus carries out the converged command.
       rig.loop.cycle(at_us(400), target, scene);
       EXPECT_TRUE(converged) << "beta " << beta;
-      const Eigen::Matrix4d X_BE = fk(rig.actual());
+      const Eigen::Matrix4d X_BE = independent_fk(rig.actual());  // ground truth, as in Converges...()
       EXPECT_LT(pos_err_m(X_BT, X_BE), 1e-5) << "beta " << beta;
       EXPECT_LT(rot_err_rad(X_BT, X_BE), 1e-5) << "beta " << beta;
     }

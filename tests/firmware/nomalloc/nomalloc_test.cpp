@@ -116,8 +116,9 @@ cfik::Mat3<S> rot_z(double a) {
 }
 
 /// Every capacity full: 128 moving spheres, 16 boxes, 16 cylinders on a ring around the arm's
-/// base (0.7-1.8 m out: some inside the reach, most in the neighbour region, so collision-free,
-/// evading and hold paths all run).
+/// base (0.7-1.8 m out: some inside the reach, most in the neighbour region). This ring alone
+/// mostly gives collision-free calls (measured: Baxter none evading or holding); exercise()'s
+/// `provoke` moves two of its spheres at the arm so that evading and hold run too.
 template <typename S, class SceneT>
 void fill_full(SceneT& scene, std::uint64_t seed) {
   Lcg g{seed};
@@ -172,9 +173,15 @@ void place_human(SceneT& scene, double x, double y, double theta, const cfik::Ve
 /// moving targets and, for `move_human`, the person walking past; all inside one armed region.
 /// The budgets are small on purpose: the heap property does not depend on them, and a full
 /// scene (about 3,700 sphere pairs per evaluation) makes every iteration expensive.
+/// With `provoke` (the full scenes), track calls 20-29 of every 50 have sphere 0 of the scene
+/// driving at the arm's last sphere from 0.3 m at 1 m/s (holding collides: evading), and calls
+/// 40-44 have sphere 1 sitting on joint 1's axis at frame 1's height (0.12 m, overlapping the
+/// spheres of links 0 and 1, which no joint moves off it: rotating about an axis through its
+/// centre keeps every distance to it, so no step lowers the worst psi: hold); the spheres are
+/// put back after each phase. The release run then requires both statuses.
 template <class Chain, class Set, typename S, class SceneT>
 void exercise(SceneT& scene, int n_solve, int n_track, bool move_human, double floor_z, int restarts = 4,
-              int iterations = 40, int track_iterations = 8) {
+              int iterations = 40, int track_iterations = 8, bool provoke = false) {
   using Solver = cfik::Solver<Chain, Set, S>;
   using Q = typename Solver::JointVector;
   cfik::SolverParams<S> p;
@@ -206,6 +213,19 @@ void exercise(SceneT& scene, int n_solve, int n_track, bool move_human, double f
   cfik::Target<S> bad = targets[0];
   bad.X_BT.p.x() = std::numeric_limits<S>::quiet_NaN();
 
+  // The provoking spheres' originals and the hold sphere, set up before arming.
+  const bool can_provoke = provoke && scene.sphere_count() >= 2;
+  cfik::SphereObstacle<S> orig0{}, orig1{}, on_axis{};
+  if (can_provoke) {
+    orig0 = scene.sphere(0);
+    orig1 = scene.sphere(1);
+    typename Chain::template Frames<S> f0;
+    Chain::link_frames(q_mid, f0);
+    // Frame 0's z axis is joint 1's; frame 1's origin sits d1 up it (and a1 out).
+    const cfik::Vec3<S> z0 = f0.R_BL[0].col(2);
+    on_axis.p_B = f0.p_BL[0] + z0 * z0.dot(f0.p_BL[1] - f0.p_BL[0]);
+    on_axis.radius_m = S(0.12);
+  }
   Solver solver(p);
   int statuses[8] = {};
   Armed armed;
@@ -223,6 +243,28 @@ void exercise(SceneT& scene, int n_solve, int n_track, bool move_human, double f
     if (move_human) {
       place_human<S>(scene, 0.9, -1.5 + 0.002 * (k % 1500), M_PI / 2, cfik::Vec3<S>(S(0), S(1), S(0)), floor_z);
     }
+    if (can_provoke) {
+      const int phase = k % 50;
+      if (phase >= 20 && phase < 30) {
+        typename Chain::template Frames<S> f;
+        Eigen::Matrix<S, 3, Set::kSpheres> c;
+        Chain::link_frames(q, f);
+        Set::centres(f, c);
+        const cfik::Vec3<S> p_hand = c.col(Set::kSpheres - 1);
+        const cfik::Vec3<S> dir(S(0.6), S(-0.48), S(0.64));  // unit
+        cfik::SphereObstacle<S> o = orig0;
+        o.p_B = p_hand + dir * S(0.3 + 0.01 * (phase - 20));
+        o.v_B = -dir * S(1);
+        o.radius_m = S(0.05);
+        scene.set_sphere(0, o);
+      } else if (phase == 30) {
+        scene.set_sphere(0, orig0);
+      } else if (phase >= 40 && phase < 45) {
+        scene.set_sphere(1, on_axis);
+      } else if (phase == 45) {
+        scene.set_sphere(1, orig1);
+      }
+    }
     const auto& target = targets[static_cast<std::size_t>((k / 50) % kTargets)];
     const auto r = k % 2 ? solver.track(target, q, scene, S(0.002), prev, q_out) : solver.track(target, q, scene, S(0.002), q_out);
     ++statuses[static_cast<int>(r.status)];
@@ -235,9 +277,18 @@ void exercise(SceneT& scene, int n_solve, int n_track, bool move_human, double f
   solver.track(bad, q, scene, S(0.002), q_out);
   solver.track(targets[0], q, S(0.002), q_out);      // the scene-free overload
   EXPECT_NO_HEAP(armed);
-  // Calls that moved the arm must have been exercised, or "no heap" says little about them.
+  if (can_provoke) {
+    scene.set_sphere(0, orig0);
+    scene.set_sphere(1, orig1);
+  }
+  // Calls that moved the arm must have been exercised, or "no heap" says little about them;
+  // with `provoke`, evading and hold as well.
   if (kFullCounts) {
     EXPECT_GT(statuses[static_cast<int>(cfik::Status::converged)] + statuses[static_cast<int>(cfik::Status::off_target)], 0);
+    if (provoke) {
+      EXPECT_GT(statuses[static_cast<int>(cfik::Status::evading)], 0);
+      EXPECT_GT(statuses[static_cast<int>(cfik::Status::hold)], 0);
+    }
   }
   std::printf("[ info     ] %s/%s: statuses converged %d, off_target %d, evading %d, hold %d, invalid %d\n",
               Chain::kName, Set::kName, statuses[0], statuses[1], statuses[2], statuses[3], statuses[4]);
@@ -284,7 +335,7 @@ TEST(NoMalloc, BaxterDenseFullScene) {
     EXPECT_EQ(scene.add_sphere(o), cfik::AddResult::capacity_exceeded);
     EXPECT_NO_HEAP(armed);
   }
-  exercise<Chain, spheres_dense::Set, double>(scene, kFullSolves, kFullTracks, false, -0.93, kFullRestarts, kFullIterations, kFullTrackIterations);
+  exercise<Chain, spheres_dense::Set, double>(scene, kFullSolves, kFullTracks, false, -0.93, kFullRestarts, kFullIterations, kFullTrackIterations, true);
 }
 
 TEST(NoMalloc, BaxterDenseHuman38) {
@@ -300,7 +351,7 @@ TEST(NoMalloc, Iiwa7FullScene) {
   static cfik::Scene<double> scene;
   scene.clear();
   fill_full<double>(scene, 2);
-  exercise<Chain, spheres_dense::Set, double>(scene, kFullSolves, kFullTracks, false, -0.9, kFullRestarts, kFullIterations, kFullTrackIterations);
+  exercise<Chain, spheres_dense::Set, double>(scene, kFullSolves, kFullTracks, false, -0.9, kFullRestarts, kFullIterations, kFullTrackIterations, true);
 }
 
 TEST(NoMalloc, Iiwa7Human38) {
@@ -361,5 +412,5 @@ TEST(NoMalloc, Iiwa7FloatFullScene) {
   static cfik::Scene<float> scene;
   scene.clear();
   fill_full<float>(scene, 2);
-  exercise<Chain, spheres_compact::Set, float>(scene, kFullSolves, kFullTracks, false, 0.0, kFullRestarts, kFullIterations, kFullTrackIterations);
+  exercise<Chain, spheres_compact::Set, float>(scene, kFullSolves, kFullTracks, false, 0.0, kFullRestarts, kFullIterations, kFullTrackIterations, true);
 }

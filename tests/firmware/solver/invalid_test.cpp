@@ -2,6 +2,7 @@
 // configuration clamped into the limits, non-finite entries replaced by the middle of the range).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 
 #include "cfik/scene.hpp"
@@ -46,23 +47,32 @@ struct Fixture {
     q = random_q<Arm>(rng, 0.1);
     target = target_of<Arm>(random_q<Arm>(rng, 0.1));
   }
-  // Both entry points, with and without a scene: invalid_input and q_out == expected.
+  // Both entry points, with and without a scene: invalid_input and q_out == expected;
+  // near_joint >= 0: that joint within near_tol (rad) of expected instead of equal.
   template <class SceneT>
   void expect_invalid(const cfik::Target<S>& t, const Q& q_in, const SceneT* scene, S dt, const Q& expected,
-                      bool solve_too = true) {
+                      bool solve_too = true, int near_joint = -1, double near_tol = 0.0) {
+    auto expect_out = [&](const Q& out) {
+      for (int i = 0; i < Chain::kDof; ++i) {
+        if (i == near_joint) {
+          EXPECT_NEAR(static_cast<double>(out[i]), static_cast<double>(expected[i]), near_tol) << "joint " << i;
+        } else {
+          EXPECT_EQ(out[i], expected[i]) << "joint " << i;
+        }
+      }
+      EXPECT_TRUE(inside_limits(out, Chain::kQMin, Chain::kQMax));
+    };
     Q out;
     if (solve_too) {
       out.setConstant(S(7));
       const auto r = scene ? solver.solve(t, q_in, *scene, out) : solver.solve(t, q_in, out);
       EXPECT_EQ(r.status, cfik::Status::invalid_input);
-      EXPECT_EQ(out, expected);
-      EXPECT_TRUE(inside_limits(out, Chain::kQMin, Chain::kQMax));
+      expect_out(out);
     }
     out.setConstant(S(7));
     const auto r2 = scene ? solver.track(t, q_in, *scene, dt, out) : solver.track(t, q_in, dt, out);
     EXPECT_EQ(r2.status, cfik::Status::invalid_input);
-    EXPECT_EQ(out, expected);
-    EXPECT_TRUE(inside_limits(out, Chain::kQMin, Chain::kQMax));
+    expect_out(out);
   }
 };
 
@@ -148,20 +158,29 @@ TYPED_TEST(Invalid, ConfigurationOutsideTheLimitsOrNotFinite) {
   Fixture<TypeParam> f;
   using S = typename TypeParam::S;
   using Chain = typename TypeParam::Chain;
+  constexpr S kInf = std::numeric_limits<S>::infinity();
+  // A joint beyond its upper limit: clamped to the largest S not above the double limit (float
+  // rounding of the limit itself must not put it outside); every other joint exactly as given.
   auto q = f.q;
   q[2] = static_cast<S>(Chain::kQMax[2] + 1e-3);
-  auto expected = q;
-  expected[2] = cfik::solver_detail::limit_in<S>(Chain::kQMax[2], false);
+  auto expected = f.q;
+  S hi2 = static_cast<S>(Chain::kQMax[2]);
+  while (static_cast<double>(hi2) > Chain::kQMax[2]) hi2 = std::nextafter(hi2, -kInf);
+  expected[2] = hi2;
+  ASSERT_LE(static_cast<double>(expected[2]), Chain::kQMax[2]);
+  ASSERT_GT(static_cast<double>(std::nextafter(expected[2], kInf)), Chain::kQMax[2]);
   f.expect_invalid(f.target, q, static_cast<const RawScene<S>*>(nullptr), S(0.01), expected);
+  // A NaN joint: the middle of its range, computed here in double and rounded once to S. The
+  // solver forms it from the limits in S, so allow 1 ulp of S on that joint; every other joint
+  // exactly as given.
   q = f.q;
   q[0] = std::numeric_limits<S>::quiet_NaN();
   expected = f.q;
-  expected[0] = static_cast<S>(0.5 * (static_cast<double>(cfik::solver_detail::limit_in<S>(Chain::kQMin[0], true)) +
-                                      static_cast<double>(cfik::solver_detail::limit_in<S>(Chain::kQMax[0], false))));
-  Eigen::Matrix<S, Chain::kDof, 1> safe;
-  cfik::solver_detail::make_safe<S, Chain::kDof>(q, Chain::kQMin, Chain::kQMax, safe);
-  f.expect_invalid(f.target, q, static_cast<const RawScene<S>*>(nullptr), S(0.01), safe);
-  EXPECT_NEAR(static_cast<double>(safe[0]), 0.5 * (Chain::kQMin[0] + Chain::kQMax[0]), 1e-6);
+  const double mid0 = 0.5 * (Chain::kQMin[0] + Chain::kQMax[0]);
+  expected[0] = static_cast<S>(mid0);
+  const S ulp0 = std::nextafter(static_cast<S>(std::abs(mid0)), kInf) - static_cast<S>(std::abs(mid0));
+  f.expect_invalid(f.target, q, static_cast<const RawScene<S>*>(nullptr), S(0.01), expected, true, 0,
+                   static_cast<double>(ulp0));
   // Within the tolerance (1e-9 rad, or 2 ulps in float) the configuration is accepted (clamped).
   q = f.q;
   q[3] = static_cast<S>(Chain::kQMin[3]);

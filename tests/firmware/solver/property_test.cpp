@@ -6,6 +6,10 @@
 // overlap, and none at the end of the step.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
 #include "cfik/scene.hpp"
 #include "solver_testing.hpp"
 
@@ -43,6 +47,7 @@ TYPED_TEST(Property, RandomScenes) {
   cfik::Rng rng(77);
   int counts[6] = {};
   int evading_checked = 0;
+  int evading_pairs_checked = 0;  // evading pairs whose step touched (step_min <= 0): the check ran
   for (int t = 0; t < kPropertyScenes; ++t) {
     const Q q_now = random_q<Arm>(rng, 0.02);
     const Q q_goal = random_q<Arm>(rng, 0.02);
@@ -143,6 +148,7 @@ TYPED_TEST(Property, RandomScenes) {
           const double hold_end = (cs.col(m) - (o_p + dtd * o_v)).norm() - R;
           const double slack = ((ce.col(m) - cs.col(m)) - dtd * o_v).norm() / (2.0 * N) + fp;
           if (step_min <= 0) {
+            ++evading_pairs_checked;
             EXPECT_GE(step_min, hold_min - slack) << "scene " << t << " sphere " << m << " obstacle " << i;
           }
           if (step_end <= 0) {
@@ -156,42 +162,63 @@ TYPED_TEST(Property, RandomScenes) {
     // straight segment from its position at q_now to its position at q_cmd (the end is exactly the
     // commanded configuration), every obstacle sphere keeps its velocity. Pairs already in contact
     // at the start are judged at the end of the step only. (A joint-space interpolation leaves
-    // that segment by about L dq^2 / 8 mid-step; docs/solver.md: cover it with margin_m.)
+    // that segment by about L dq^2 / 8 mid-step; docs/solver.md: cover it with margin_m.) The
+    // minimum over the whole segment s in [0, 1], not samples: for a sphere obstacle the
+    // centre distance ||a + s b|| in closed form; for a box or cylinder by golden-section search,
+    // exact up to |segment| 0.618^kGolden (1-Lipschitz distance), since the signed distance to
+    // a convex shape is convex along a line.
     const double dtd = static_cast<double>(dt);
     const double tol = sizeof(S) == 8 ? 1e-9 : 2e-6;
+    constexpr int kGolden = 60;
     const auto cs = centres_of<Arm>(q_now);
     const auto ce = centres_of<Arm>(q_cmd);
-    for (int j = 0; j <= 40; ++j) {
-      const double s = j / 40.0;
-      const Eigen::Matrix<double, 3, M> c = cs + s * (ce - cs);
-      for (int m = 0; m < M; ++m) {
-        const double r_m = Spheres::kRadius[std::size_t(m)];
-        for (int i = 0; i < scene.sphere_count(); ++i) {
-          const auto& o = scene.sphere(i);
-          const double R = r_m + static_cast<double>(o.radius_m);
-          if (j < 40 && (cs.col(m) - o.p_B.template cast<double>()).norm() <= R) continue;
-          const Eigen::Vector3d p_A = o.p_B.template cast<double>() + s * dtd * o.v_B.template cast<double>();
-          ASSERT_GE((c.col(m) - p_A).norm(), R - tol)
-              << "scene " << t << " s " << s << " sphere " << m << " obstacle " << i << " " << cfik::to_string(r.status);
+    auto segment_min = [&](auto&& f) {  // min of a convex f on [0, 1]
+      const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+      double lo = 0.0, hi = 1.0, x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), f1 = f(x1), f2 = f(x2);
+      for (int it = 0; it < kGolden; ++it) {
+        if (f1 <= f2) {
+          hi = x2, x2 = x1, f2 = f1, x1 = hi - g * (hi - lo), f1 = f(x1);
+        } else {
+          lo = x1, x1 = x2, f1 = f2, x2 = lo + g * (hi - lo), f2 = f(x2);
         }
-        for (int i = 0; i < scene.box_count(); ++i) {
-          const auto& b = scene.box(i);
-          auto sd = [&](const Eigen::Vector3d& x) {
-            return box_signed_distance(x, b.X_BO.R.template cast<double>(), b.X_BO.p.template cast<double>(),
-                                       b.half_extents_m.template cast<double>());
-          };
-          if (j < 40 && sd(cs.col(m)) <= r_m) continue;
-          ASSERT_GE(sd(c.col(m)), r_m - tol) << "scene " << t << " s " << s << " sphere " << m << " box";
+      }
+      return std::min({f(0.0), f(1.0), f1, f2});
+    };
+    for (int m = 0; m < M; ++m) {
+      const double r_m = Spheres::kRadius[std::size_t(m)];
+      const Eigen::Vector3d seg = ce.col(m) - cs.col(m);
+      const double golden_slack = seg.norm() * std::pow(0.5 * (std::sqrt(5.0) - 1.0), kGolden);
+      for (int i = 0; i < scene.sphere_count(); ++i) {
+        const auto& o = scene.sphere(i);
+        const double R = r_m + static_cast<double>(o.radius_m);
+        const Eigen::Vector3d a = cs.col(m) - o.p_B.template cast<double>();
+        const Eigen::Vector3d bv = seg - dtd * o.v_B.template cast<double>();
+        double d_min = (a + bv).norm();  // the end of the step
+        if (a.norm() > R) {
+          const double bb = bv.squaredNorm();
+          const double s = bb > 0.0 ? std::clamp(-a.dot(bv) / bb, 0.0, 1.0) : 0.0;
+          d_min = std::min(d_min, (a + s * bv).norm());
         }
-        for (int i = 0; i < scene.cylinder_count(); ++i) {
-          const auto& cy = scene.cylinder(i);
-          auto sd = [&](const Eigen::Vector3d& x) {
-            return cylinder_signed_distance(x, cy.X_BO.R.template cast<double>(), cy.X_BO.p.template cast<double>(),
-                                            static_cast<double>(cy.radius_m), static_cast<double>(cy.half_length_m));
-          };
-          if (j < 40 && sd(cs.col(m)) <= r_m) continue;
-          ASSERT_GE(sd(c.col(m)), r_m - tol) << "scene " << t << " s " << s << " sphere " << m << " cylinder";
-        }
+        ASSERT_GE(d_min, R - tol) << "scene " << t << " sphere " << m << " obstacle " << i << " " << cfik::to_string(r.status);
+      }
+      for (int i = 0; i < scene.box_count(); ++i) {
+        const auto& b = scene.box(i);
+        auto sd = [&](double s) {
+          return box_signed_distance(cs.col(m) + s * seg, b.X_BO.R.template cast<double>(), b.X_BO.p.template cast<double>(),
+                                     b.half_extents_m.template cast<double>());
+        };
+        const double sd_min = sd(0.0) <= r_m ? sd(1.0) : segment_min(sd);
+        ASSERT_GE(sd_min, r_m - tol - golden_slack) << "scene " << t << " sphere " << m << " box";
+      }
+      for (int i = 0; i < scene.cylinder_count(); ++i) {
+        const auto& cy = scene.cylinder(i);
+        auto sd = [&](double s) {
+          return cylinder_signed_distance(cs.col(m) + s * seg, cy.X_BO.R.template cast<double>(),
+                                          cy.X_BO.p.template cast<double>(), static_cast<double>(cy.radius_m),
+                                          static_cast<double>(cy.half_length_m));
+        };
+        const double sd_min = sd(0.0) <= r_m ? sd(1.0) : segment_min(sd);
+        ASSERT_GE(sd_min, r_m - tol - golden_slack) << "scene " << t << " sphere " << m << " cylinder";
       }
     }
   }
@@ -199,6 +226,10 @@ TYPED_TEST(Property, RandomScenes) {
   EXPECT_GT(counts[static_cast<int>(cfik::Status::off_target)], 0);
   EXPECT_GT(counts[static_cast<int>(cfik::Status::evading)] + counts[static_cast<int>(cfik::Status::hold)], 0);
   this->RecordProperty("evading_checked", evading_checked);
+  this->RecordProperty("evading_pairs_checked", evading_pairs_checked);
+  std::printf("[ info     ] evading steps %d, touching pairs checked against holding %d\n", evading_checked,
+              evading_pairs_checked);
+  EXPECT_GT(evading_pairs_checked, 0) << "no evading step touched: the no-worse-than-holding check never ran";
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 // frame-0 coordinate task u_0 . p_0 = s becomes (R_B0 u_0) . p_B = s + (R_B0 u_0) . t_B0.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <vector>
 
 #include "cfik/scene.hpp"
@@ -58,14 +59,32 @@ void run_section52_into(cfik::SolverParams<typename Arm::S> p, int& steps_out) {
   p.eps_pos_m = static_cast<S>(tol<S>());
   Sv solver(p);
   const double dt = 0.01;
-  // V from an independent evaluation (double FK of the returned command).
-  auto lyapunov = [&](const typename Sv::JointVector& qq) {
-    Eigen::Matrix<double, 7, 1> qd = qq.template cast<double>();
+  // V from an independent evaluation: the plain DH products in double (independent_fk,
+  // independent_link_frames) of the returned command, not the solver's generated FK. A named
+  // point is fixed to a link frame (points::kLink, at points::kAt_L in it; the model's data).
+  auto point_of = [&](const std::array<Eigen::Matrix4d, Chain::kDof + 1>& X_BL, int i) {
+    const auto u = static_cast<std::size_t>(i);
+    const Eigen::Matrix4d& X = X_BL[static_cast<std::size_t>(br::points::kLink[u])];
+    const Eigen::Vector3d p_L(br::points::kAt_L[u][0], br::points::kAt_L[u][1], br::points::kAt_L[u][2]);
+    return Eigen::Vector3d(X.topLeftCorner<3, 3>() * p_L + X.topRightCorner<3, 1>());
+  };
+  {
+    // That correspondence, checked once against the generated points (the ones the solver's
+    // point tasks use): a wrong link index or offset fails here.
+    Eigen::Matrix<double, 7, 1> qd = q.template cast<double>();
     typename Chain::template Frames<double> f;
     Chain::link_frames(qd, f);
-    Eigen::Vector3d wrist, elbow;
-    Chain::point(f, br::points::k_wrist, wrist);
-    Chain::point(f, br::points::k_elbow, elbow);
+    const auto X_BL = independent_link_frames<Arm>(q);
+    for (const int i : {br::points::k_wrist, br::points::k_elbow}) {
+      Eigen::Vector3d p_gen;
+      Chain::point(f, i, p_gen);
+      ASSERT_LT((point_of(X_BL, i) - p_gen).norm(), 1e-9) << "point " << i;
+    }
+  }
+  auto lyapunov = [&](const typename Sv::JointVector& qq) {
+    const auto X_BL = independent_link_frames<Arm>(qq);
+    const Eigen::Vector3d wrist = point_of(X_BL, br::points::k_wrist);
+    const Eigen::Vector3d elbow = point_of(X_BL, br::points::k_elbow);
     const Eigen::Vector3d p_E = independent_fk<Arm>(qq).template topRightCorner<3, 1>();
     Eigen::Matrix<double, 5, 1> e;
     e.head<3>() = target.X_BT.p.template cast<double>() - p_E;

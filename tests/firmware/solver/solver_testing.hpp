@@ -3,9 +3,11 @@
 // configurations, and case counts (fewer in the sanitizer build).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -54,6 +56,7 @@ struct BaxterD : ArmCase<br::Chain, br::spheres_compact::Set, double, 0> {
   static constexpr const auto& kOffset = br::kDhOffset;
   static constexpr const auto& kX_B0 = br::kX_B0;
   static constexpr const auto& kX_NE = br::kX_NE;
+  static constexpr const auto& kCentre_L = br::spheres_compact::kCentre_L;  // of Spheres, in its link frame (m)
 };
 struct BaxterF : BaxterD {
   using S = float;
@@ -65,6 +68,7 @@ struct IiwaD : ArmCase<iw::Chain, iw::spheres_compact::Set, double, 0> {
   static constexpr const auto& kOffset = iw::kDhOffset;
   static constexpr const auto& kX_B0 = iw::kX_B0;
   static constexpr const auto& kX_NE = iw::kX_NE;
+  static constexpr const auto& kCentre_L = iw::spheres_compact::kCentre_L;  // of Spheres, in its link frame (m)
 };
 struct IiwaF : IiwaD {
   using S = float;
@@ -75,6 +79,42 @@ inline Eigen::Matrix4d from_row_major(const std::array<double, 16>& a) {
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) m(r, c) = a[static_cast<std::size_t>(4 * r + c)];
   return m;
+}
+
+/// X_BL of every link frame k = 0..n (frame 0 = X_B0, frame k = X_B0 A_1 ... A_k) by standard
+/// DH products, in double whatever S the solver used.
+template <class Arm, class Q>
+std::array<Eigen::Matrix4d, Arm::Chain::kDof + 1> independent_link_frames(const Q& q) {
+  std::array<Eigen::Matrix4d, Arm::Chain::kDof + 1> X_BL;
+  X_BL[0] = from_row_major(Arm::kX_B0);
+  for (int i = 0; i < Arm::Chain::kDof; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const double th = static_cast<double>(q[i]) + Arm::kOffset[k];
+    const double ct = std::cos(th), st = std::sin(th);
+    const double ca = std::cos(Arm::kAlpha[k]), sa = std::sin(Arm::kAlpha[k]);
+    Eigen::Matrix4d A;
+    A << ct, -st * ca, st * sa, Arm::kA[k] * ct,  //
+        st, ct * ca, -ct * sa, Arm::kA[k] * st,   //
+        0, sa, ca, Arm::kD[k],                    //
+        0, 0, 0, 1;
+    X_BL[k + 1] = X_BL[k] * A;
+  }
+  return X_BL;
+}
+
+/// Sphere centres of q (m, in B) from independent_link_frames and the sphere set's link
+/// indices and link-frame centres (model data, not the generated centres()).
+template <class Arm, class Q>
+Eigen::Matrix<double, 3, Arm::Spheres::kSpheres> independent_centres(const Q& q) {
+  const auto X_BL = independent_link_frames<Arm>(q);
+  Eigen::Matrix<double, 3, Arm::Spheres::kSpheres> c;
+  for (int k = 0; k < Arm::Spheres::kSpheres; ++k) {
+    const auto u = static_cast<std::size_t>(k);
+    const Eigen::Matrix4d& X = X_BL[static_cast<std::size_t>(Arm::Spheres::kLink[u])];
+    const Eigen::Vector3d c_L(Arm::kCentre_L[u][0], Arm::kCentre_L[u][1], Arm::kCentre_L[u][2]);
+    c.col(k) = X.topLeftCorner<3, 3>() * c_L + X.topRightCorner<3, 1>();
+  }
+  return c;
 }
 
 /// X_BE by standard DH products, in double whatever S the solver used.
@@ -218,6 +258,87 @@ void expect_single_sphere_step(const cfik::SolveResult<typename Arm::S>& r, cons
       break;
     default:
       ADD_FAILURE() << cfik::to_string(r.status);
+  }
+}
+
+/// Smallest surface gap (m) over t in [0, tau_s] between a robot sphere at p_now moving at the
+/// step velocity (p_cmd - p_now) / dt_s and an obstacle sphere at p_O moving at v_O, minus the
+/// radius sum R (m, margin included): min_t ||c + t w|| - R with c = p_now - p_O and
+/// w = (p_cmd - p_now) / dt_s - v_O, exact (the square is a quadratic in t, minimised at
+/// -c.w / w.w clamped into [0, tau_s]). Negative: the pair comes within R during the window.
+inline double gap_over_tau(const Eigen::Vector3d& p_now, const Eigen::Vector3d& p_cmd, double dt_s,
+                           const Eigen::Vector3d& p_O, const Eigen::Vector3d& v_O, double tau_s, double R) {
+  const Eigen::Vector3d c = p_now - p_O;
+  const Eigen::Vector3d w = (p_cmd - p_now) / dt_s - v_O;
+  const double ww = w.squaredNorm();
+  const double t = ww > 0.0 ? std::clamp(-c.dot(w) / ww, 0.0, tau_s) : 0.0;
+  return (c + t * w).norm() - R;
+}
+
+/// The worst gap_over_tau over every (robot sphere, single sphere obstacle) pair of the step
+/// q_now -> q_cmd, robot centres from independent_centres, R = r_k + r_A + margin_m.
+template <class Arm, class Q>
+double worst_gap_over_tau(const Q& q_now, const Q& q_cmd, double dt_s, const Eigen::Vector3d& p_A,
+                          const Eigen::Vector3d& v_A, double r_A, double tau_s, double margin_m) {
+  const auto c_now = independent_centres<Arm>(q_now), c_cmd = independent_centres<Arm>(q_cmd);
+  double worst = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < Arm::Spheres::kSpheres; ++k) {
+    const double R = Arm::Spheres::kRadius[std::size_t(k)] + r_A + margin_m;
+    worst = std::min(worst, gap_over_tau(c_now.col(k), c_cmd.col(k), dt_s, p_A, v_A, tau_s, R));
+  }
+  return worst;
+}
+
+/// The step q_now -> q_cmd (status r.status) against one sphere obstacle (p_A, v_A, radius r_A)
+/// judged by brute force over the whole window tau, without psi (worst_gap_over_tau, the
+/// independent FK): (a) psi_hold (hold_psi, the solver's prediction for holding) is > 0
+/// exactly when holding comes within R of the obstacle during tau, up to fp; (b) an evading
+/// step has holding collide within tau, and per pair no deeper contact (no margin) than holding
+/// over the step [0, dt], up to evade_tol_m (float: the solver's 64 epsilon plus FK rounding); (c) a converged /
+/// off_target step's worst gap is >= 0 up to |v_A| dt + fp: the solver's VO starts from the
+/// centres at q_cmd against the obstacle where it is at the call (and the step itself is
+/// checked swept over [0, dt]), while this motion model has the obstacle dt further on by then,
+/// and the gap is 1-Lipschitz in that shift. fp: float FK and psi rounding. Fatal failures
+/// return from here only.
+template <class Arm, class Q>
+void expect_step_over_tau(cfik::Status status, const Q& q_now, const Q& q_cmd, double dt_s, const Eigen::Vector3d& p_A,
+                          const Eigen::Vector3d& v_A, double r_A, double tau_s, double margin_m, double psi_hold) {
+  using S = typename Arm::S;
+  const double fp = sizeof(S) == 8 ? 1e-9 : 2e-5;
+  const double evade_tol_m = sizeof(S) == 8 ? 1e-9 : 1e-5;
+  const double gap_hold = worst_gap_over_tau<Arm>(q_now, q_now, dt_s, p_A, v_A, r_A, tau_s, margin_m);
+  if (psi_hold > 0) {
+    EXPECT_LT(gap_hold, fp) << "psi predicts a collision when holding, brute force does not";
+  }
+  if (gap_hold < -fp) {
+    EXPECT_GT(psi_hold, 0.0) << "holding comes within " << -gap_hold << " m, psi says clear";
+  }
+  const double gap_step = worst_gap_over_tau<Arm>(q_now, q_cmd, dt_s, p_A, v_A, r_A, tau_s, margin_m);
+  switch (status) {
+    case cfik::Status::converged:
+    case cfik::Status::off_target:
+      EXPECT_GE(gap_step, -(v_A.norm() * dt_s + fp)) << cfik::to_string(status);
+      break;
+    case cfik::Status::evading: {
+      EXPECT_LT(gap_hold, fp) << "evading although holding is clear over tau";
+      // Over the step itself, per pair, in real contact (no margin): a step that touches does
+      // not touch deeper than holding would (gap_over_tau with tau = dt). Not over the whole
+      // window tau: a lower worst psi does not mean a larger closest approach over tau (psi is a
+      // distance in velocity space; slowing down lowers it at the same miss distance), and the
+      // evading contract is the psi drop plus this no-worse contact over the step.
+      const auto c_now = independent_centres<Arm>(q_now), c_cmd = independent_centres<Arm>(q_cmd);
+      for (int k = 0; k < Arm::Spheres::kSpheres; ++k) {
+        const double R = Arm::Spheres::kRadius[std::size_t(k)] + r_A;
+        const double step = gap_over_tau(c_now.col(k), c_cmd.col(k), dt_s, p_A, v_A, dt_s, R);
+        const double hold = gap_over_tau(c_now.col(k), c_now.col(k), dt_s, p_A, v_A, dt_s, R);
+        if (step <= 0) {
+          EXPECT_GE(step, hold - evade_tol_m) << "sphere " << k << ": evading touches deeper than holding";
+        }
+      }
+      break;
+    }
+    default:
+      break;
   }
 }
 

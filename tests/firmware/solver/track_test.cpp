@@ -281,7 +281,11 @@ TYPED_TEST(Track, ObstacleDrivingStraightAtTheArm) {
     Eigen::Vector3d p_A = p_m + dir * 0.9;
     const Eigen::Vector3d v_A = -dir * speed;
     if (path_meets_a_fixed_sphere<Arm>(q, c0, p_A, -dir, reach_m, r_A + margin)) continue;
-    bool predicted = false, hit = false;
+    // The brute-force check below takes the centres from the independent DH product: it must
+    // put them where the generated FK does (a wrong link index or offset, centimetres, fails
+    // here; the two differ by a few nm from the generated code's rounded constants).
+    ASSERT_LT((independent_centres<Arm>(q) - c0).cwiseAbs().maxCoeff(), 1e-6);
+    bool predicted = false, brute_predicted = false, hit = false;
     ++runs;
     for (int step = 0; step < static_cast<int>(0.9 / speed / dt); ++step) {
       const auto scene = one_sphere_scene<S>(p_A, v_A, r_A);
@@ -297,6 +301,9 @@ TYPED_TEST(Track, ObstacleDrivingStraightAtTheArm) {
       const Eigen::Vector3d p_A_next = p_A + v_A * dt;
       const auto c = centres_of<Arm>(q_cmd);
       ASSERT_NO_FATAL_FAILURE(expect_single_sphere_step<Arm>(r, q, q_cmd, c, p_A_next, r_A, psi_hold)) << "step " << step;
+      // The same step judged without psi: the exact closest approach over tau.
+      expect_step_over_tau<Arm>(r.status, q, q_cmd, dt, p_A, v_A, r_A, static_cast<double>(p.tau_s), margin, psi_hold);
+      if (worst_gap_over_tau<Arm>(q, q, dt, p_A, v_A, r_A, static_cast<double>(p.tau_s), margin) < 0) brute_predicted = true;
       if (r.status == cfik::Status::evading) ++evading_seen;
       for (int k = 0; k < Spheres::kSpheres; ++k) {
         if ((c.col(k) - p_A_next).norm() <= Spheres::kRadius[std::size_t(k)] + r_A) hit = true;
@@ -305,6 +312,7 @@ TYPED_TEST(Track, ObstacleDrivingStraightAtTheArm) {
       p_A = p_A_next;
     }
     EXPECT_TRUE(predicted);
+    EXPECT_TRUE(brute_predicted) << "holding never came within the margin over tau: nothing to evade";
     if (!hit) ++clean_runs;
   }
   ASSERT_EQ(runs, kRuns);
@@ -426,11 +434,21 @@ TEST(TrackHold, HoldsWhenNoJointCanLowerPsi) {
   EXPECT_GT(r.max_psi, 0.0);
 }
 
-TEST(TrackStatic, NeverEntersABoxOnTheWayToTheTarget) {
-  // A box between the hand and a target: the arm stops short (off_target) and never overlaps.
+namespace {
+
+// A 0.6 x 0.6 x 0.1 m slab 10 cm below iiwa7's hand, the target 0.5 m straight down through it
+// (position mode): 300 track steps at 100 Hz. Returns the hand's smallest gap to the slab and
+// the status counts; fails the test if any sphere ever enters the slab (brute-force signed
+// distance).
+struct SlabRun {
+  double gap0_m = 0.0, hand_gap_min_m = 0.0;
+  int counts[5] = {};
+};
+SlabRun run_toward_slab() {
   using Chain = cfik::model::iiwa7::Chain;
   using Spheres = cfik::model::iiwa7::spheres_compact::Set;
   using Sv = cfik::Solver<Chain, Spheres, double>;
+  SlabRun out;
   Sv solver;
   Sv::JointVector q;
   q << 0.0, 0.6, 0.0, -1.2, 0.0, 0.9, 0.0;
@@ -442,20 +460,53 @@ TEST(TrackStatic, NeverEntersABoxOnTheWayToTheTarget) {
   cfik::BoxObstacle<double> b;
   b.X_BO.p = c0.col(6) - Eigen::Vector3d(0, 0, 0.055 + 0.1 + 0.05);
   b.half_extents_m = Eigen::Vector3d(0.3, 0.3, 0.05);
-  ASSERT_EQ(scene.add_box(b), cfik::AddResult::ok);
+  EXPECT_EQ(scene.add_box(b), cfik::AddResult::ok);
+  auto box_sd = [&](const Eigen::Vector3d& x) {
+    const Eigen::Vector3d d = (x - b.X_BO.p).cwiseAbs() - b.half_extents_m;
+    return d.cwiseMax(0.0).norm() + std::min(d.maxCoeff(), 0.0);
+  };
+  constexpr int kHand = 6;  // sphere T, the one above the box
+  out.gap0_m = box_sd(c0.col(kHand)) - Spheres::kRadius[kHand];  // 0.1 m
+  out.hand_gap_min_m = out.gap0_m;
   for (int step = 0; step < 300; ++step) {
     Sv::JointVector q_cmd;
     const auto r = solver.track(target, q, scene, 0.01, q_cmd);
-    ASSERT_NE(r.status, cfik::Status::invalid_input);
-    ASSERT_NE(r.status, cfik::Status::converged);
+    EXPECT_NE(r.status, cfik::Status::invalid_input);
+    EXPECT_NE(r.status, cfik::Status::converged);
+    ++out.counts[static_cast<int>(r.status)];
     q = q_cmd;
     const auto c = centres_of<IiwaD>(q);
     for (int k = 0; k < Spheres::kSpheres; ++k) {
-      const Eigen::Vector3d d = (c.col(k) - b.X_BO.p).cwiseAbs() - b.half_extents_m;
-      const double sd = d.cwiseMax(0.0).norm() + std::min(d.maxCoeff(), 0.0);
-      ASSERT_GT(sd, Spheres::kRadius[std::size_t(k)]) << "step " << step << " sphere " << k;
+      EXPECT_GT(box_sd(c.col(k)), Spheres::kRadius[std::size_t(k)]) << "step " << step << " sphere " << k;
     }
+    out.hand_gap_min_m = std::min(out.hand_gap_min_m, box_sd(c.col(kHand)) - Spheres::kRadius[kHand]);
   }
+  std::printf("[ info     ] hand gap %.4g -> %.4g m; off_target %d, evading %d, hold %d\n", out.gap0_m, out.hand_gap_min_m,
+              out.counts[1], out.counts[2], out.counts[3]);
+  return out;
+}
+
+}  // namespace
+
+TEST(TrackStatic, NeverEntersABoxOnTheWayToTheTarget) {
+  // A box between the hand and a target: the arm never overlaps it (run_toward_slab checks every
+  // step) and never reports the unreachable target converged.
+  const SlabRun r = run_toward_slab();
+  EXPECT_EQ(r.counts[static_cast<int>(cfik::Status::converged)], 0);
+}
+
+// DISABLED: a known limit of the solver (docs/solver.md, "Known limits"), kept so that a fix
+// shows. An arm that only held would pass the test above; this one asks that the hand really go
+// for the target, down to the slab (most of the initial 10 cm gap), by collision-free steps. It
+// does not: the first Newton step from q_now moves the hand at about 1.6 m/s, whose swept path
+// over tau = 2 s crosses the whole slab, where the static psi (r - min sd) / tau saturates at
+// (r + half thickness) / tau and has no gradient; neither pass pulls the step back, and the arm
+// holds 10 cm above the slab (off_target, zero motion, every call).
+TEST(TrackStatic, DISABLED_ApproachesASlabBelowTheHand) {
+  const SlabRun r = run_toward_slab();
+  EXPECT_LT(r.hand_gap_min_m, 0.25 * r.gap0_m) << "the hand stayed " << r.hand_gap_min_m << " m above the box";
+  EXPECT_GE(r.counts[static_cast<int>(cfik::Status::off_target)], 270)
+      << "hold " << r.counts[static_cast<int>(cfik::Status::hold)] << " evading " << r.counts[static_cast<int>(cfik::Status::evading)];
 }
 
 // A sphere already inside a box, and a moving sphere obstacle that makes holding a predicted

@@ -274,8 +274,13 @@ TYPED_TEST(WorstCase, SingularCasesAreSingular) {
   EXPECT_GT(smallest_singular_value<R>(wc::ArmSetup<R>::working_posture()), 0.05);  // the check can fail
 }
 
-TYPED_TEST(WorstCase, NormalTrackStepsReplayTheirRecordedCommands) {
-  // Each normal track step is self-contained: replayed alone, step k commands q_now of step k+1.
+TYPED_TEST(WorstCase, NormalTrackStepsAreStatelessOnReplay) {
+  // A statelessness / replay check, not a reference check: the corpus records the normal track
+  // sequence at test time with this same solver (bench/worst_case/corpus.hpp, make_corpus: q_now
+  // of step k+1 = the command of step k, from one solver in closed loop), and here every step is
+  // replayed alone on another solver. Equal commands show that a cold track call depends only on
+  // its inputs (no state carried between calls); they say nothing about whether the commands are
+  // right, which the other tests judge.
   using R = TypeParam;
   const auto& run = Run<R>::get();
   const auto& es = run.corpus.entries;
