@@ -97,11 +97,12 @@ struct CorpusSize {
 // The scene view that hands a NaN to the solver (see Poison). Every member is real-time safe
 // (copies of one entry each, no allocation).
 
-template <class Inner>
+/// S: the scalar of the inner scene (the float runs of float_corpus.hpp use it too).
+template <class Inner, typename S = double>
 class PoisonedView {
  public:
   PoisonedView(const Inner& inner, Poison poison) noexcept : inner_(inner), poison_(poison) {
-    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const S nan = std::numeric_limits<S>::quiet_NaN();
     if (inner.sphere_count() > 0) sphere_ = inner.sphere(0);
     if (inner.box_count() > 0) box_ = inner.box(0);
     if (inner.cylinder_count() > 0) cylinder_ = inner.cylinder(0);
@@ -119,15 +120,15 @@ class PoisonedView {
   int sphere_count() const noexcept { return inner_.sphere_count(); }
   int box_count() const noexcept { return inner_.box_count(); }
   int cylinder_count() const noexcept { return inner_.cylinder_count(); }
-  const SphereObstacle<double>& sphere(int i) const noexcept {
+  const SphereObstacle<S>& sphere(int i) const noexcept {
     const bool p = poison_ == Poison::sphere_p || poison_ == Poison::sphere_v || poison_ == Poison::sphere_r;
     return (i == 0 && p) ? sphere_ : inner_.sphere(i);
   }
-  const BoxObstacle<double>& box(int i) const noexcept {
+  const BoxObstacle<S>& box(int i) const noexcept {
     const bool p = poison_ == Poison::box_p || poison_ == Poison::box_R;
     return (i == 0 && p) ? box_ : inner_.box(i);
   }
-  const CylinderObstacle<double>& cylinder(int i) const noexcept {
+  const CylinderObstacle<S>& cylinder(int i) const noexcept {
     const bool p = poison_ == Poison::cylinder_p || poison_ == Poison::cylinder_r;
     return (i == 0 && p) ? cylinder_ : inner_.cylinder(i);
   }
@@ -135,9 +136,9 @@ class PoisonedView {
  private:
   const Inner& inner_;
   Poison poison_;
-  SphereObstacle<double> sphere_{};
-  BoxObstacle<double> box_{};
-  CylinderObstacle<double> cylinder_{};
+  SphereObstacle<S> sphere_{};
+  BoxObstacle<S> box_{};
+  CylinderObstacle<S> cylinder_{};
 };
 
 /// The entry's scene, from empty. Real-time safe: no (it runs the entry's std::function).

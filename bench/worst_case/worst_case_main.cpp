@@ -3,8 +3,11 @@
 //
 //   cfik_worst_case [--callgrind] [--csv FILE] [--arm iiwa7|baxter_right] [--track-steps N]
 //                   [--solves N] [--filter SUBSTRING] [--track-iterations N]
-//                   [--fallback-iterations M]
+//                   [--fallback-iterations M] [--scalar double|float]
 //
+// --scalar float: every entry with its inputs rounded to float, through the float solver
+// (float_corpus.hpp); the arm is labelled "<arm>_float" (iiwa7_float/track/...), and the
+// contract is float_corpus.hpp's.
 // --track-iterations N: every track call runs with SolverParams::track_iterations and
 // track_fallback_iterations = N (both passes) instead of the corpus's own (8 and 8, the
 // defaults): how the cost of track scales with its iteration budget (docs/timing.md, "The
@@ -30,6 +33,7 @@
 #include "callgrind_region.hpp"
 #include "cfik_args/parse_number.hpp"
 #include "corpus.hpp"
+#include "float_corpus.hpp"
 
 namespace {
 
@@ -44,6 +48,7 @@ struct Options {
   const char* filter = nullptr;
   int track_iterations = 0;      // > 0: overrides every track entry's budget of both passes
   int fallback_iterations = -1;  // >= 0: then overrides the second pass's
+  bool float_scalar = false;     // --scalar float
   CorpusSize size{};
 };
 
@@ -57,7 +62,7 @@ int usage(const std::string& why) {
   std::fprintf(stderr,
                "usage: cfik_worst_case [--callgrind] [--csv FILE] [--arm iiwa7|baxter_right] "
                "[--track-steps N] [--solves N] [--filter SUBSTRING] [--track-iterations N] "
-               "[--fallback-iterations M]\n"
+               "[--fallback-iterations M] [--scalar double|float]\n"
                "  --track-steps, --solves 0..%llu (default 500, 200); --track-iterations 1..%llu, "
                "--fallback-iterations 0..%llu (default: the corpus's own, 8 and 8)\n",
                static_cast<unsigned long long>(kMaxCorpusSteps), static_cast<unsigned long long>(kMaxTrackIterations),
@@ -65,12 +70,49 @@ int usage(const std::string& why) {
   return 2;
 }
 
+// The solver, scene and call of one scalar: double runs the entry as it is, float rounds it
+// first (float_corpus.hpp). Both keep the preparation outside the measured call.
 template <class R>
-int run_arm(const Options& opt, std::FILE* csv, int& calls) {
-  const Corpus<R> corpus = make_corpus<R>(opt.size);
+struct DoubleRunner {
   SolverFor<R> solver;
   SceneT scene;
   typename R::Q q_out;
+  const Entry<R>* e = nullptr;
+  static std::string arm(const Corpus<R>& c) { return c.arm; }
+  void prepare_call(const Entry<R>& entry) {
+    e = &entry;
+    prepare<R>(solver, entry, scene);
+    q_out.setConstant(-1e300);  // a value no call may leave behind
+  }
+  cfik::SolveResult<double> run() noexcept { return call<R>(solver, *e, scene, q_out); }
+  std::string contract(const cfik::SolveResult<double>& r) const { return contract_violation<R>(*e, r, q_out); }
+  const SceneT& counted_scene() const { return scene; }
+};
+
+template <class R>
+struct FloatRunner {
+  SolverForF<R> solver;
+  SceneT scene_d;
+  SceneF scene;
+  QF<R> q_out;
+  FloatEntry<R> f{};
+  const Entry<R>* e = nullptr;
+  static std::string arm(const Corpus<R>& c) { return c.arm + "_float"; }
+  void prepare_call(const Entry<R>& entry) {
+    e = &entry;
+    f = prepare_f<R>(solver, entry, scene_d, scene);
+    q_out.setConstant(-3e38f);
+  }
+  cfik::SolveResult<float> run() noexcept { return call_f<R>(solver, *e, f, scene, q_out); }
+  std::string contract(const cfik::SolveResult<float>& r) const { return contract_violation_f<R>(*e, f, r, q_out); }
+  const SceneF& counted_scene() const { return scene; }
+};
+
+template <class R, class Runner>
+int run_arm(const Options& opt, std::FILE* csv, int& calls) {
+  const Corpus<R> corpus = make_corpus<R>(opt.size);
+  static Runner runner;  // static: the float and double solvers are large, and main's stack is not
+  const std::string arm = Runner::arm(corpus);
   int violations = 0;
   for (Entry<R> e : corpus.entries) {
     if (e.entry == EntryPoint::track) {
@@ -80,32 +122,33 @@ int run_arm(const Options& opt, std::FILE* csv, int& calls) {
       }
       if (opt.fallback_iterations >= 0) e.params.track_fallback_iterations = opt.fallback_iterations;
     }
-    const std::string label = corpus.arm + "/" + to_string(e.entry) + "/" + e.name;
+    const std::string label = arm + "/" + to_string(e.entry) + "/" + e.name;
     if (opt.filter && label.find(opt.filter) == std::string::npos) continue;
-    prepare<R>(solver, e, scene);
-    q_out.setConstant(-1e300);  // a value no call may leave behind
+    runner.prepare_call(e);
     const auto t0 = std::chrono::steady_clock::now();
-    cfik::SolveResult<double> r;
+    decltype(runner.run()) r;
     if (opt.callgrind) {
       CALLGRIND_ZERO_STATS;
       CALLGRIND_TOGGLE_COLLECT;
-      r = call<R>(solver, e, scene, q_out);
+      r = runner.run();
       CALLGRIND_TOGGLE_COLLECT;
       CALLGRIND_DUMP_STATS_AT(label.c_str());
     } else {
-      r = call<R>(solver, e, scene, q_out);
+      r = runner.run();
     }
     const auto t1 = std::chrono::steady_clock::now();
     const long long ns = std::chrono::duration_cast<std::chrono::nanoseconds>(t1 - t0).count();
-    const std::string broken = contract_violation<R>(e, r, q_out);
+    const std::string broken = runner.contract(r);
     violations += !broken.empty();
     ++calls;
     if (!broken.empty()) std::fprintf(stderr, "CONTRACT BROKEN %s: %s\n", label.c_str(), broken.c_str());
     if (csv) {
-      std::fprintf(csv, "%s,%s,%s,%s,%s,%s,%s,%d,%d,%.3e,%.3e,%d,%d,%d,%d,%lld,%s\n", label.c_str(), corpus.arm.c_str(),
+      const auto& scene = runner.counted_scene();
+      std::fprintf(csv, "%s,%s,%s,%s,%s,%s,%s,%d,%d,%.3e,%.3e,%d,%d,%d,%d,%lld,%s\n", label.c_str(), arm.c_str(),
                    to_string(e.entry), e.name.c_str(), e.family.c_str(), to_string(e.group),
-                   cfik::to_string(r.status), r.iterations, r.restarts, r.pos_err_m, r.max_psi, r.pairs_in_region,
-                   scene.sphere_count(), scene.box_count(), scene.cylinder_count(), ns,
+                   cfik::to_string(r.status), r.iterations, r.restarts, static_cast<double>(r.pos_err_m),
+                   static_cast<double>(r.max_psi), r.pairs_in_region, scene.sphere_count(), scene.box_count(),
+                   scene.cylinder_count(), ns,
                    broken.empty() ? "ok" : broken.c_str());
     }
   }
@@ -143,6 +186,9 @@ int main(int argc, char** argv) {
     } else if (a == "--track-iterations") {
       ok = ok && cfik::args::parse_count(v, 1, kMaxTrackIterations, &n);
       opt.track_iterations = static_cast<int>(n);
+    } else if (a == "--scalar") {
+      ok = ok && (v == "double" || v == "float");
+      opt.float_scalar = v == "float";
     } else if (a == "--fallback-iterations") {
       ok = ok && cfik::args::parse_count(v, 0, kMaxFallbackIterations, &n);
       opt.fallback_iterations = static_cast<int>(n);
@@ -167,8 +213,14 @@ int main(int argc, char** argv) {
                  "spheres,boxes,cylinders,host_ns,contract\n");
   }
   int violations = 0, calls = 0;
-  if (!opt.arm || !std::strcmp(opt.arm, Iiwa7::kLabel)) violations += run_arm<Iiwa7>(opt, csv, calls);
-  if (!opt.arm || !std::strcmp(opt.arm, BaxterRight::kLabel)) violations += run_arm<BaxterRight>(opt, csv, calls);
+  const bool f = opt.float_scalar;
+  if (!opt.arm || !std::strcmp(opt.arm, Iiwa7::kLabel)) {
+    violations += f ? run_arm<Iiwa7, FloatRunner<Iiwa7>>(opt, csv, calls) : run_arm<Iiwa7, DoubleRunner<Iiwa7>>(opt, csv, calls);
+  }
+  if (!opt.arm || !std::strcmp(opt.arm, BaxterRight::kLabel)) {
+    violations += f ? run_arm<BaxterRight, FloatRunner<BaxterRight>>(opt, csv, calls)
+                    : run_arm<BaxterRight, DoubleRunner<BaxterRight>>(opt, csv, calls);
+  }
   if (csv && csv != stdout) std::fclose(csv);
   std::fprintf(stderr, "cfik_worst_case: %d calls, %d contract violations\n", calls, violations);
   if (calls == 0) {  // only a --filter can leave out every call

@@ -8,7 +8,9 @@
 //          target, in q, in an obstacle; bad dt; q past a limit) return invalid_input with the
 //          input made safe (every finite in-limit joint unchanged: q_cmd == q_now for track)
 // Plus the corpus's own claims: the capacity cases are full, the neighbour-boundary cases
-// straddle the region, the normal track sequence replays to its recorded commands.
+// straddle the region, a normal track step replayed alone gives the same command (no state
+// between calls). And the same corpus in float (bench/worst_case/float_corpus.hpp: every input
+// rounded to float, through the float solver), which has loops of its own (the box rounding).
 #include <gtest/gtest.h>
 
 #include <Eigen/SVD>
@@ -20,6 +22,7 @@
 #include <vector>
 
 #include "corpus.hpp"
+#include "float_corpus.hpp"
 
 namespace {
 
@@ -309,6 +312,61 @@ TYPED_TEST(WorstCase, TheCorpusCoversEveryFamilyForBothEntryPoints) {
     EXPECT_TRUE(seen.count({f, static_cast<int>(wc::EntryPoint::solve)})) << f;
     EXPECT_TRUE(seen.count({f, static_cast<int>(wc::EntryPoint::track)})) << f;
   }
+}
+
+// The float build has loops the double corpus never reaches (the velocity box's inward rounding
+// stepped ~8e8 times in one call before 2026-12-24). Every entry again, rounded to float: the
+// budgets, finite outputs inside the model's limits, track outputs within vmax dt of the
+// (float) q_now, invalid inputs refused with the input kept. Checked here rule by rule, and
+// float_corpus.hpp's contract (what cfik_worst_case --scalar float reports) must agree.
+TYPED_TEST(WorstCase, EveryFloatCallKeepsTheContract) {
+  using R = TypeParam;
+  const auto& run = Run<R>::get();
+  static wc::SolverForF<R> solver;
+  static wc::SceneT scene_d;
+  static wc::SceneF scene_f;
+  int calls = 0, invalid = 0, bound = 0;
+  for (const auto& e : run.corpus.entries) {
+    int refused = -1;
+    const wc::FloatEntry<R> f = wc::prepare_f<R>(solver, e, scene_d, scene_f, &refused);
+    EXPECT_EQ(refused, 0) << Run<R>::label(e) << ": the float scene refused an entry";
+    wc::QF<R> q_out = wc::QF<R>::Constant(std::numeric_limits<float>::quiet_NaN());
+    const cfik::SolveResult<float> r = wc::call_f<R>(solver, e, f, scene_f, q_out);
+    ++calls;
+    const auto& p = f.params;
+    const std::string at = Run<R>::label(e) + " (float, " + cfik::to_string(r.status) + ")";
+    if (e.entry == wc::EntryPoint::solve) {
+      EXPECT_LE(r.iterations, p.max_iterations * (1 + p.max_restarts)) << at;
+    } else {
+      EXPECT_LE(r.iterations, p.track_iterations + p.track_fallback_iterations) << at;
+    }
+    EXPECT_LE(r.restarts, p.max_restarts) << at;
+    if (e.group == wc::Group::bound) {
+      ++bound;
+      EXPECT_EQ(r.iterations, p.max_iterations * (1 + p.max_restarts)) << at << ": the bound case must spend the whole budget";
+    }
+    EXPECT_EQ(r.status == cfik::Status::invalid_input, e.expect_invalid) << at;
+    invalid += e.expect_invalid;
+    for (int j = 0; j < R::kDof; ++j) {
+      const auto u = static_cast<std::size_t>(j);
+      const double q = static_cast<double>(q_out[j]);
+      const double q_in = static_cast<double>(f.q[j]);
+      ASSERT_TRUE(std::isfinite(q)) << at << " joint " << j;
+      EXPECT_GE(q, R::kQMin[u]) << at << " joint " << j;
+      EXPECT_LE(q, R::kQMax[u]) << at << " joint " << j;
+      const bool usable = std::isfinite(q_in) && q_in >= R::kQMin[u] && q_in <= R::kQMax[u];
+      if (e.expect_invalid && usable) {
+        EXPECT_EQ(q_out[j], f.q[j]) << at << " joint " << j;
+      }
+      if (!e.expect_invalid && e.entry == wc::EntryPoint::track) {
+        EXPECT_LE(std::abs(q - q_in), R::Chain::kVMax[u] * static_cast<double>(f.dt_s)) << at << " joint " << j;
+      }
+    }
+    EXPECT_EQ(wc::contract_violation_f<R>(e, f, r, q_out), "") << at;
+  }
+  EXPECT_EQ(calls, static_cast<int>(run.corpus.entries.size()));
+  EXPECT_GT(invalid, 0);
+  EXPECT_EQ(bound, test_size().bound_capacity_full ? 2 : 1);
 }
 
 }  // namespace
