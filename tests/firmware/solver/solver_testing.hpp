@@ -120,20 +120,7 @@ Eigen::Matrix<double, 3, Arm::Spheres::kSpheres> independent_centres(const Q& q)
 /// X_BE by standard DH products, in double whatever S the solver used.
 template <class Arm, class Q>
 Eigen::Matrix4d independent_fk(const Q& q) {
-  Eigen::Matrix4d X = from_row_major(Arm::kX_B0);
-  for (int i = 0; i < Arm::Chain::kDof; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    const double th = static_cast<double>(q[i]) + Arm::kOffset[k];
-    const double ct = std::cos(th), st = std::sin(th);
-    const double ca = std::cos(Arm::kAlpha[k]), sa = std::sin(Arm::kAlpha[k]);
-    Eigen::Matrix4d A;
-    A << ct, -st * ca, st * sa, Arm::kA[k] * ct,  //
-        st, ct * ca, -ct * sa, Arm::kA[k] * st,   //
-        0, sa, ca, Arm::kD[k],                    //
-        0, 0, 0, 1;
-    X = X * A;
-  }
-  return X * from_row_major(Arm::kX_NE);
+  return independent_link_frames<Arm>(q)[static_cast<std::size_t>(Arm::Chain::kDof)] * from_row_major(Arm::kX_NE);
 }
 
 /// ||[p_T - p_E; log(R_T R_E^T)]||_2 and its parts, in double.

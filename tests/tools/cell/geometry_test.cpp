@@ -44,6 +44,22 @@ Eigen::Isometry3d rotated_shifted_pose() {
 
 constexpr double kTol = 1e-12;
 
+// One point: the distance equals the reference, with the reference's sign; counts the points of
+// each branch (inside, outside; the surface itself, within 1e-9, counts as neither).
+struct BranchCount {
+  int inside = 0, outside = 0;
+  void check(double want, double got, const char* what, const Eigen::Vector3d& q_O) {
+    EXPECT_NEAR(got, want, kTol) << what << " q_O = " << q_O.transpose();
+    if (want < -1e-9) {
+      ++inside;
+      EXPECT_LT(got, 0.0) << what << " q_O = " << q_O.transpose();
+    } else if (want > 1e-9) {
+      ++outside;
+      EXPECT_GT(got, 0.0) << what << " q_O = " << q_O.transpose();
+    }
+  }
+};
+
 }  // namespace
 
 // Half the points inside the box, the rest on and near its faces, edges and corners (within a
@@ -56,18 +72,9 @@ TEST(CellGeometry, BoxSignedDistanceMatchesExactReference) {
   const double offsets[] = {-0.05, -0.003, -1e-6, 0.0, 1e-6, 0.003, 0.05};
   const auto sign = [&] { return u(rng) < 0.0 ? -1.0 : 1.0; };
   const auto off = [&] { return offsets[static_cast<std::size_t>(rng() % 7)]; };
-  int inside = 0, outside = 0;
+  BranchCount n;
   const auto check = [&](const Eigen::Vector3d& q, const char* what) {
-    const double want = ref_box(q, h);
-    const double got = cfik::cell::point_box_signed_distance(X * q, X, h);
-    EXPECT_NEAR(got, want, kTol) << what << " q_O = " << q.transpose();
-    if (want < -1e-9) {
-      ++inside;
-      EXPECT_LT(got, 0.0) << what << " q_O = " << q.transpose();
-    } else if (want > 1e-9) {
-      ++outside;
-      EXPECT_GT(got, 0.0) << what << " q_O = " << q.transpose();
-    }
+    n.check(ref_box(q, h), cfik::cell::point_box_signed_distance(X * q, X, h), what, q);
   };
   for (int k = 0; k < 400; ++k) check(Eigen::Vector3d(u(rng) * h.x(), u(rng) * h.y(), u(rng) * h.z()), "inside");
   for (int k = 0; k < 150; ++k) {  // faces: one coordinate at +-(h + offset)
@@ -97,8 +104,8 @@ TEST(CellGeometry, BoxSignedDistanceMatchesExactReference) {
   EXPECT_NEAR(cfik::cell::point_box_signed_distance(X * Eigen::Vector3d(-0.4, 0.3, -0.2), X, h), 0.1 * std::sqrt(3.0), kTol);
   EXPECT_NEAR(cfik::cell::point_box_signed_distance(X * Eigen::Vector3d(0.25, -0.05, 0.02), X, h), -0.05, kTol);
   // Both branches really ran, the inside one on at least half the points.
-  EXPECT_GE(inside, 500);
-  EXPECT_GE(outside, 300);
+  EXPECT_GE(n.inside, 500);
+  EXPECT_GE(n.outside, 300);
 }
 
 // The same for the cylinder: inside (on the axis too), near the side, the caps and the rims,
@@ -113,18 +120,9 @@ TEST(CellGeometry, CylinderSignedDistanceMatchesExactReference) {
   const auto off = [&] { return offsets[static_cast<std::size_t>(rng() % 7)]; };
   const auto at = [](double r, double phi, double z) { return Eigen::Vector3d(r * std::cos(phi), r * std::sin(phi), z); };
   const double pi = 3.14159265358979323846;
-  int inside = 0, outside = 0;
+  BranchCount n;
   const auto check = [&](const Eigen::Vector3d& q, const char* what) {
-    const double want = ref_cylinder(q, R, L);
-    const double got = cfik::cell::point_cylinder_signed_distance(X * q, X, R, L);
-    EXPECT_NEAR(got, want, kTol) << what << " q_O = " << q.transpose();
-    if (want < -1e-9) {
-      ++inside;
-      EXPECT_LT(got, 0.0) << what << " q_O = " << q.transpose();
-    } else if (want > 1e-9) {
-      ++outside;
-      EXPECT_GT(got, 0.0) << what << " q_O = " << q.transpose();
-    }
+    n.check(ref_cylinder(q, R, L), cfik::cell::point_cylinder_signed_distance(X * q, X, R, L), what, q);
   };
   for (int k = 0; k < 400; ++k) check(at(R * std::sqrt(0.5 + 0.5 * u(rng)), pi * u(rng), L * u(rng)), "inside");
   for (int k = 0; k < 50; ++k) check(at(0.0, 0.0, L * u(rng)), "axis");
@@ -133,8 +131,8 @@ TEST(CellGeometry, CylinderSignedDistanceMatchesExactReference) {
   for (int k = 0; k < 100; ++k) check(at(R + off(), pi * u(rng), sign() * (L + off())), "rim");
   for (int k = 0; k < 20; ++k) check(at(0.0, 0.0, sign() * (L + 0.3 * (u(rng) + 1.0))), "beyond a cap on the axis");
   for (int k = 0; k < 200; ++k) check(Eigen::Vector3d(u(rng), u(rng), u(rng)), "far");
-  EXPECT_GE(inside, 500);
-  EXPECT_GE(outside, 300);
+  EXPECT_GE(n.inside, 500);
+  EXPECT_GE(n.outside, 300);
 }
 
 TEST(CellGeometry, CylinderSignedDistanceKnownPoints) {
