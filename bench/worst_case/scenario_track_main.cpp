@@ -101,7 +101,7 @@ int main(int argc, char** argv) {
   }
   if (rate_hz > 0.0) scenario->rate_hz = rate_hz;
   if (!(cfik::cell::cell_cycles(scenario->duration_s, scenario->rate_hz) <= cfik::cell::kMaxCellCycles)) {
-    std::fprintf(stderr, "cfik_scenario_track: duration_s x --rate is more than the 360000 cycles a run records\n");
+    std::fprintf(stderr, "cfik_scenario_track: duration_s x --rate is more than the 360001 cycles a run records (one hour at 100 Hz)\n");
     return 2;
   }
   if (track_iterations > 0) scenario->track_iterations = track_iterations;

@@ -24,7 +24,10 @@ VM_CADENCE = ["--sync-tolerance", "0.5", "--max-gap", "10"] if os.environ.get("V
 
 
 def limit_violations(trace, bus_path, dt):
-    """(violations within one encoder count, [(t, joint, excess counts)] beyond) per the cell's rule."""
+    """(violations within one encoder count, [(t, joint, what)] beyond) per the cell's rule
+    (tools/cell/include/cfik_cell/limit_check.hpp): per cycle and joint, the position outside a
+    limit, a motion beyond v_max dt, the command outside a limit, or a command of a cycle that
+    does not hold beyond v_max dt from the position; one count of the encoder allowed on each."""
     import yaml  # python3-yaml (Debian)
     joints = yaml.safe_load(open(bus_path))["joints"]
     vmax = [j["max_velocity_rad_s"] for j in joints]
@@ -35,16 +38,24 @@ def limit_violations(trace, bus_path, dt):
     prev = None
     for r in rows:
         q = [float(r["q%d" % (j + 1)]) for j in range(n)]
+        c = [float(r["q_cmd%d" % (j + 1)]) for j in range(n)]
+        hold = r["status"] in ("hold", "invalid_input")
         for j in range(n):
-            outside = q[j] < lo[j] - 1e-9 - 0.5 / cpr[j] or q[j] > hi[j] + 1e-9 + 0.5 / cpr[j]
-            excess = abs(q[j] - prev[j]) - vmax[j] * dt * (1 + 1e-9) - 1e-12 if prev else -1.0
-            if outside:
+            def out_of_limits(x):
+                return x < lo[j] - 1e-9 - 0.5 / cpr[j] or x > hi[j] + 1e-9 + 0.5 / cpr[j]
+            step = vmax[j] * dt * (1 + 1e-9) + 1e-12
+            excess = abs(q[j] - prev[j]) - step if prev else -1.0
+            command_excess = -1.0 if hold else abs(c[j] - q[j]) - step
+            if out_of_limits(q[j]):
                 beyond.append((r["t_s"], j + 1, "outside the limits"))
+            elif out_of_limits(c[j]):
+                beyond.append((r["t_s"], j + 1, "commanded outside the limits"))
+            elif excess * cpr[j] > 1.0:
+                beyond.append((r["t_s"], j + 1, round(excess * cpr[j], 2)))
+            elif command_excess * cpr[j] > 1.0:
+                beyond.append((r["t_s"], j + 1, "commanded %.2f counts beyond v_max dt" % (command_excess * cpr[j])))
             elif excess > 0:
-                if excess * cpr[j] <= 1.0:
-                    sub += 1
-                else:
-                    beyond.append((r["t_s"], j + 1, round(excess * cpr[j], 2)))
+                sub += 1
         prev = q
     return sub, beyond
 

@@ -11,6 +11,27 @@ cfik_missing_packages() {
   echo "${missing[@]:-}"
 }
 
+# apt-get update takes the package lists' lock, which DPkg::Lock::Timeout does not cover: retry
+# (up to 10 min) while another apt (apt-daily on a freshly booted machine) holds it; any other
+# failure is reported at once.
+cfik_apt_update() {
+  local i out
+  for i in $(seq 1 40); do
+    if out=$("$@" update -q 2>&1); then
+      echo "$out"
+      return 0
+    fi
+    if ! grep -q "Could not get lock" <<<"$out"; then
+      echo "$out" >&2
+      return 1
+    fi
+    echo "== the package lists are locked by another apt (attempt $i of 40): waiting 15 s" >&2
+    sleep 15
+  done
+  echo "$out" >&2
+  return 1
+}
+
 cfik_install_packages() {
   local missing
   missing=$(cfik_missing_packages "$@")
@@ -18,8 +39,9 @@ cfik_install_packages() {
   local sudo=()
   if [ "$(id -u)" -ne 0 ]; then
     command -v sudo >/dev/null || { echo "error: need root (or sudo) to install: $missing" >&2; return 1; }
-    # At a terminal sudo may ask for the password; without one (CI, a pipe) it must not wait.
-    if [ -t 0 ]; then sudo=(sudo); else sudo=(sudo -n); fi
+    # With a terminal sudo may ask for the password (it reads it from /dev/tty, so stdin may be
+    # redirected); without one (CI, a service) it must not wait.
+    if { : </dev/tty; } 2>/dev/null; then sudo=(sudo); else sudo=(sudo -n); fi
     "${sudo[@]}" true || { echo "error: need root (or sudo) to install: $missing" >&2; return 1; }
   fi
   # A freshly booted machine often runs apt-daily or unattended-upgrades: wait for the dpkg lock
@@ -28,7 +50,7 @@ cfik_install_packages() {
   echo "== installing missing packages: $missing"
   # shellcheck disable=SC2086
   if ! "${sudo[@]}" "${apt[@]}" install -y -q --no-install-recommends $missing; then
-    "${sudo[@]}" "${apt[@]}" update -q
+    cfik_apt_update "${sudo[@]}" "${apt[@]}"
     # shellcheck disable=SC2086
     "${sudo[@]}" "${apt[@]}" install -y -q --no-install-recommends $missing
   fi

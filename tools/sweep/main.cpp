@@ -105,7 +105,7 @@ int main(int argc, char** argv) {
   }
   if (rate_hz <= 0) rate_hz = base->rate_hz;
   if (!(cfik::cell::cell_cycles(base->duration_s, rate_hz) <= cfik::cell::kMaxCellCycles)) {
-    return usage("duration_s x --rate is more than the 360000 cycles a run records");
+    return usage("duration_s x --rate is more than the 360001 cycles a run records (one hour at 100 Hz)");
   }
 
   // The scenario's own people must be on free floor, or no draw is meaningful. The cell runs on

@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <limits>
 #include <fstream>
 #include <string>
 
@@ -116,4 +117,23 @@ TEST(Report, IgnoredLinksApplyOnlyToTheListedArms) {
   const std::string md = cfik::cell::summary_markdown(r, nullptr);
   EXPECT_NE(md.find("not compared: a links <= 64 against b"), std::string::npos) << md;
   EXPECT_EQ(md.find("c links"), std::string::npos) << md;
+}
+
+// A clearance that is not a number is a collision, with a note, never "n/a" (which reads as no
+// sphere compared). The loader refuses such a scenario, so the box is spoiled after loading;
+// every gap to it is then NaN.
+TEST(Report, ANanClearanceCountsAsACollision) {
+  cfik::cell::Scenario sc = load(kHead + arm("a", "plain", 0.0) +
+                                 "static:\n  boxes:\n    - {name: bad, pose: {xyz: [2, 0, 0]}, half_extents: [0.1, 0.1, 0.1]}\n");
+  ASSERT_EQ(sc.boxes.size(), 1u);
+  sc.boxes[0].pose.xyz.x() = std::numeric_limits<double>::quiet_NaN();
+  const cfik::cell::RunResult r = cfik::cell::run_cell(sc, false);
+  ASSERT_EQ(r.pairs.size(), 1u);
+  EXPECT_EQ(r.pairs[0].name, "a-bad");
+  EXPECT_EQ(r.pairs[0].collision_events, 1);  // one entry: it stays "in collision"
+  EXPECT_EQ(r.pairs[0].collision_cycles, static_cast<int>(r.times.size()));
+  EXPECT_GE(r.collisions, 1);
+  int noted = 0;
+  for (const auto& n : r.notes) noted += n.find("clearance of a-bad is not a number") != std::string::npos;
+  EXPECT_EQ(noted, 1);
 }

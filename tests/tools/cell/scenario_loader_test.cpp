@@ -187,7 +187,7 @@ TEST(ScenarioLoader, ValuesBeyondTheCellsBounds) {
   const std::string base(kMinimal);
   const auto top = [&](const std::string& field) { return replaced(base, "duration_s: 1\n", "duration_s: 1\n" + field + "\n"); };
   expect_error(replaced(base, "duration_s: 1", "duration_s: 1.0e+300"), "3", "duration_s", "at most 86400 s");
-  expect_error(replaced(base, "duration_s: 1", "duration_s: 3600.01"), "3", "duration_s", "360000 cycles");
+  expect_error(replaced(base, "duration_s: 1", "duration_s: 3600.01"), "3", "duration_s", "360001 cycles");
   expect_error(top("solver: {tau_s: 1.0e+300}"), "4", "solver.tau_s", "at most 10000 s");
   expect_error(top("solver: {gamma: 1.0e+300}"), "4", "solver.gamma", "at most 1000");
   expect_error(replaced(base, "    mode: cfik\n", "    mode: cfik\n    base: {xyz: [1.0e+300, 0, 0]}\n"), "8", "arms[0].base.xyz[0]",
@@ -206,14 +206,15 @@ TEST(ScenarioLoader, ValuesBeyondTheCellsBounds) {
                "static.boxes[0].half_extents[1]", "at most 100 m");
   expect_error(base + "static:\n  cylinders:\n    - {name: c, pose: {xyz: [1, 0, 0]}, radius: 0.1, half_length: 0}\n", "15",
                "static.cylinders[0].half_length", "must be > 0");
-  // The edges are accepted: a run of exactly 360000 cycles and coordinates at 1000 m.
+  // The edges are accepted: one hour at 100 Hz (360001 samples, t = 0 to 3600 s) and
+  // coordinates at 1000 m.
   std::string error;
   const auto edge = cfik::cell::load_scenario(
-      write_temp("edge.yaml", replaced(replaced(base, "duration_s: 1", "duration_s: 3599.99"), "    mode: cfik\n",
+      write_temp("edge.yaml", replaced(replaced(base, "duration_s: 1", "duration_s: 3600"), "    mode: cfik\n",
                                        "    mode: cfik\n    base: {xyz: [1000, -1000, 0]}\n")),
       error);
   ASSERT_TRUE(edge.has_value()) << error;
-  EXPECT_EQ(cfik::cell::cell_cycles(edge->duration_s, edge->rate_hz), 360000.0);
+  EXPECT_EQ(cfik::cell::cell_cycles(edge->duration_s, edge->rate_hz), 360001.0);
 }
 
 // A directory is not a scenario (it used to abort both programs with an uncaught ios_failure).

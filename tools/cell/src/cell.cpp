@@ -283,11 +283,14 @@ RunResult run_cell(const Scenario& sc, bool avoidance, const std::function<void(
       p.in_collision = colliding;
       row.push_back(c);
     };
-    auto min_sets = [](const std::vector<Sphere>& a, const std::vector<Sphere>& b, int ignore_a_upto) {
+    // The smallest of the gaps, NaN if any is NaN (std::min would drop it, and a pair whose
+    // every gap is NaN would read +inf: "no sphere compared", safe).
+    auto lower = [](double m, double gap) { return std::isnan(m) ? m : (!(gap >= m) ? gap : m); };
+    auto min_sets = [&lower](const std::vector<Sphere>& a, const std::vector<Sphere>& b, int ignore_a_upto) {
       double m = std::numeric_limits<double>::infinity();
       for (const auto& x : a) {
         if (x.link >= 0 && x.link <= ignore_a_upto) continue;
-        for (const auto& y : b) m = std::min(m, sphere_gap(x.p, x.r, y.p, y.r));
+        for (const auto& y : b) m = lower(m, sphere_gap(x.p, x.r, y.p, y.r));
       }
       return m;
     };
@@ -296,13 +299,13 @@ RunResult run_cell(const Scenario& sc, bool avoidance, const std::function<void(
       for (std::size_t h = 0; h < humans.size(); ++h) record(min_sets(arm_clear[i], human_clear[h], -1));
       for (const auto& b : sc.boxes) {
         double m = std::numeric_limits<double>::infinity();
-        for (const auto& x : arm_clear[i]) m = std::min(m, point_box_signed_distance(x.p, b.pose.isometry(), b.half_extents_m) - x.r);
+        for (const auto& x : arm_clear[i]) m = lower(m, point_box_signed_distance(x.p, b.pose.isometry(), b.half_extents_m) - x.r);
         record(m);
       }
       for (const auto& c : sc.cylinders) {
         double m = std::numeric_limits<double>::infinity();
         for (const auto& x : arm_clear[i]) {
-          m = std::min(m, point_cylinder_signed_distance(x.p, c.pose.isometry(), c.radius_m, c.half_length_m) - x.r);
+          m = lower(m, point_cylinder_signed_distance(x.p, c.pose.isometry(), c.radius_m, c.half_length_m) - x.r);
         }
         record(m);
       }

@@ -280,7 +280,7 @@ Scenario scenario(const YAML::Node& root) {
   s.duration_s = number(need(root, "duration_s", ""), "duration_s");
   if (!(s.duration_s > 0.0 && s.duration_s <= kMaxTimeS)) fail(root["duration_s"], "duration_s", "must be > 0 and at most 86400 s");
   if (!(cell_cycles(s.duration_s, s.rate_hz) <= kMaxCellCycles)) {
-    fail(root["duration_s"], "duration_s", "duration_s x rate_hz is more than the 360000 cycles a run records");
+    fail(root["duration_s"], "duration_s", "duration_s x rate_hz is more than the 360001 cycles a run records (one hour at 100 Hz)");
   }
   if (YAML::Node p = root["solver"]) {
     check_map(p, "solver",

@@ -110,9 +110,10 @@ inline constexpr double kMaxSizeM = 100.0;
 inline constexpr double kMaxTimeS = 86400.0;   ///< duration_s, waypoint times, sweep shifts
 inline constexpr double kMaxAngleRad = 1000.0;
 /// The longest run the cell records: every cycle keeps a row per arm and the clearance of every
-/// pair in memory (about 1.8 kB per cycle for scenario A), so this is about 0.7 GB; one hour at
-/// 100 Hz, six minutes at 1 kHz. duration_s x rate_hz beyond it is refused.
-inline constexpr double kMaxCellCycles = 360000.0;
+/// pair in memory (about 1.8 kB per cycle for scenario A), so this is about 0.7 GB. One hour at
+/// 100 Hz or six minutes at 1 kHz, with the samples at both ends (t = 0 and t = duration_s:
+/// cell_cycles). A longer run is refused.
+inline constexpr double kMaxCellCycles = 360001.0;
 /// sweep: speed and arm_time_scale factors in [kMinSweepFactor, kMaxSweepFactor]; humans[].scale
 /// (and sweep.scale, which replaces it) in the open interval (kMinHumanScale, kMaxHumanScale).
 inline constexpr double kMinSweepFactor = 0.1, kMaxSweepFactor = 10.0;
