@@ -178,7 +178,8 @@ void place_human(SceneT& scene, double x, double y, double theta, const cfik::Ve
 /// 40-44 have sphere 1 sitting on joint 1's axis at frame 1's height (0.12 m, overlapping the
 /// spheres of links 0 and 1, which no joint moves off it: rotating about an axis through its
 /// centre keeps every distance to it, so no step lowers the worst psi: hold); the spheres are
-/// put back after each phase. The release run then requires both statuses.
+/// put back after each phase (in the reduced runs, whose three calls would never reach a phase,
+/// calls 1 and 2 are phase 20 and 40). The release run then requires both statuses.
 template <class Chain, class Set, typename S, class SceneT>
 void exercise(SceneT& scene, int n_solve, int n_track, bool move_human, double floor_z, int restarts = 4,
               int iterations = 40, int track_iterations = 8, bool provoke = false) {
@@ -244,7 +245,8 @@ void exercise(SceneT& scene, int n_solve, int n_track, bool move_human, double f
       place_human<S>(scene, 0.9, -1.5 + 0.002 * (k % 1500), M_PI / 2, cfik::Vec3<S>(S(0), S(1), S(0)), floor_z);
     }
     if (can_provoke) {
-      const int phase = k % 50;
+      // The reduced runs (three calls) visit one call of each phase: plain, evading, hold.
+      const int phase = kFullCounts ? k % 50 : (k == 1 ? 20 : (k == 2 ? 40 : 0));
       if (phase >= 20 && phase < 30) {
         typename Chain::template Frames<S> f;
         Eigen::Matrix<S, 3, Set::kSpheres> c;
