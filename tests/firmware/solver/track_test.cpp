@@ -497,14 +497,18 @@ TEST(TrackStatic, NeverEntersABoxOnTheWayToTheTarget) {
 
 // DISABLED: a known limit of the solver (docs/solver.md, "Known limits"), kept so that a fix
 // shows. An arm that only held would pass the test above; this one asks that the hand really go
-// for the target, down to the slab (most of the initial 10 cm gap), by collision-free steps. It
-// does not: the first Newton step from q_now moves the hand at about 1.6 m/s, whose swept path
-// over tau = 2 s crosses the whole slab, where the static psi (r - min sd) / tau saturates at
-// (r + half thickness) / tau and has no gradient; neither pass pulls the step back, and the arm
-// holds 10 cm above the slab (off_target, zero motion, every call).
+// for the target, toward the slab, by collision-free steps. It does not: the first Newton step
+// from q_now moves the hand at about 1.6 m/s, whose swept path over tau = 2 s crosses the whole
+// slab, where the static psi (r - min sd) / tau saturates at (r + half thickness) / tau and has
+// no gradient; neither pass pulls the step back, and the arm holds 10 cm above the slab
+// (off_target, zero motion, every call).
+// How close a correct solver can get: the velocity obstacle lets the gap g close at most at
+// g / tau, and the avoidance rows aim psi_clearance (0.01 m/s) below that, so over the 3 s here
+// g >= 0.02 + 0.08 exp(-t / tau) = 0.038 m at best (0.1 exp(-1.5) = 0.022 m with no clearance).
+// Half the initial gap is within reach of a solver that moves at two thirds of what is allowed.
 TEST(TrackStatic, DISABLED_ApproachesASlabBelowTheHand) {
   const SlabRun r = run_toward_slab();
-  EXPECT_LT(r.hand_gap_min_m, 0.25 * r.gap0_m) << "the hand stayed " << r.hand_gap_min_m << " m above the box";
+  EXPECT_LT(r.hand_gap_min_m, 0.5 * r.gap0_m) << "the hand stayed " << r.hand_gap_min_m << " m above the box";
   EXPECT_GE(r.counts[static_cast<int>(cfik::Status::off_target)], 270)
       << "hold " << r.counts[static_cast<int>(cfik::Status::hold)] << " evading " << r.counts[static_cast<int>(cfik::Status::evading)];
 }
