@@ -156,47 +156,63 @@ void prepare(SolverT& solver, const Entry<R>& e, SceneT& scene) {
   build_scene<R>(e, scene);
 }
 
+/// One solver call of an entry point on the given inputs, of any scalar S, the scene seen
+/// through a PoisonedView when `poison` says so: what call() and float_corpus.hpp's call_f() run.
+/// Real-time safe: yes (as Solver::solve / track).
+template <typename S, class SolverT, class SceneV, class QIn, class QOut>
+SolveResult<S> call_inputs(SolverT& solver, EntryPoint entry, Poison poison, const Target<S>& target, const QIn& q, S dt_s,
+                           const SceneV& scene, QOut& q_out) noexcept {
+  if (poison == Poison::none) {
+    return entry == EntryPoint::solve ? solver.solve(target, q, scene, q_out) : solver.track(target, q, scene, dt_s, q_out);
+  }
+  const PoisonedView<SceneV, S> view(scene, poison);
+  return entry == EntryPoint::solve ? solver.solve(target, q, view, q_out) : solver.track(target, q, view, dt_s, q_out);
+}
+
 /// Exactly one solver call of the entry (what the callgrind window and the timers wrap).
 /// Real-time safe: yes (as Solver::solve / track).
 template <class R, class SolverT>
 SolveResult<double> call(SolverT& solver, const Entry<R>& e, const SceneT& scene, typename R::Q& q_out) noexcept {
-  if (e.poison == Poison::none) {
-    return e.entry == EntryPoint::solve ? solver.solve(e.target, e.q, scene, q_out)
-                                        : solver.track(e.target, e.q, scene, e.dt_s, q_out);
-  }
-  const PoisonedView<SceneT> view(scene, e.poison);
-  return e.entry == EntryPoint::solve ? solver.solve(e.target, e.q, view, q_out)
-                                      : solver.track(e.target, e.q, view, e.dt_s, q_out);
+  return call_inputs<double>(solver, e.entry, e.poison, e.target, e.q, e.dt_s, scene, q_out);
 }
 
 template <class R>
 using SolverFor = cfik::Solver<typename R::Chain, typename R::Compact, double>;
 
-/// The contract of one call (what worst_case_test asserts), as text for reports: empty when
-/// it holds, else the first broken rule. Iteration budgets; output finite and inside the
-/// position limits; track output within vmax dt of q_now; invalid inputs: invalid_input and
-/// the input made safe (every finite in-limit joint unchanged).
-template <class R>
-std::string contract_violation(const Entry<R>& e, const SolveResult<double>& r, const typename R::Q& q_out) {
-  const SolverParams<double>& p = e.params;
+/// The contract of one call of the entry on the inputs it ran with (the entry's own, or rounded
+/// to S): empty when it holds, else the first broken rule. Iteration budgets; output finite and
+/// inside the position limits; track output within vmax dt (+ vmax_slack_rad) of q_in; invalid
+/// inputs: invalid_input and the input made safe (every finite in-limit joint unchanged).
+/// Positions are compared in double with the model's limits. Real-time safe: no.
+template <class R, typename S, class QIn, class QOut>
+std::string contract_violation_of(const Entry<R>& e, const SolverParams<S>& p, const QIn& q_in, double dt_s,
+                                  const SolveResult<S>& r, const QOut& q_out, double vmax_slack_rad) {
   if (e.entry == EntryPoint::solve && r.iterations > p.max_iterations * (1 + p.max_restarts)) return "solve iterations over budget";
   if (e.entry == EntryPoint::track && r.iterations > p.track_iterations + p.track_fallback_iterations) return "track iterations over budget";
   if (r.restarts > p.max_restarts) return "restarts over budget";
   for (int j = 0; j < R::kDof; ++j) {
     const auto u = static_cast<std::size_t>(j);
-    if (!std::isfinite(q_out[j])) return "output not finite";
-    if (q_out[j] < R::kQMin[u] || q_out[j] > R::kQMax[u]) return "output outside the position limits";
+    const double q = static_cast<double>(q_out[j]);
+    if (!std::isfinite(q)) return "output not finite";
+    if (q < R::kQMin[u] || q > R::kQMax[u]) return "output outside the position limits";
   }
   if (e.expect_invalid != (r.status == Status::invalid_input)) return e.expect_invalid ? "not invalid_input" : "unexpected invalid_input";
   for (int j = 0; j < R::kDof; ++j) {
     const auto u = static_cast<std::size_t>(j);
-    const bool usable = std::isfinite(e.q[j]) && e.q[j] >= R::kQMin[u] && e.q[j] <= R::kQMax[u];
-    if (e.expect_invalid && usable && q_out[j] != e.q[j]) return "invalid input: output is not the input";
+    const double q0 = static_cast<double>(q_in[j]);
+    const bool usable = std::isfinite(q0) && q0 >= R::kQMin[u] && q0 <= R::kQMax[u];
+    if (e.expect_invalid && usable && q_out[j] != q_in[j]) return "invalid input: output is not the input";
     if (!e.expect_invalid && e.entry == EntryPoint::track &&
-        std::abs(q_out[j] - e.q[j]) > R::Chain::kVMax[u] * e.dt_s + 1e-12)
+        std::abs(static_cast<double>(q_out[j]) - q0) > R::Chain::kVMax[u] * dt_s + vmax_slack_rad)
       return "track output beyond vmax dt";
   }
   return {};
+}
+
+/// The contract of one call of the entry as it is (double; 1e-12 rad of slack on vmax dt).
+template <class R>
+std::string contract_violation(const Entry<R>& e, const SolveResult<double>& r, const typename R::Q& q_out) {
+  return contract_violation_of<R>(e, e.params, e.q, e.dt_s, r, q_out, 1e-12);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -143,39 +143,14 @@ FloatEntry<R> prepare_f(SolverForF<R>& solver, const Entry<R>& e, SceneT& scene_
 /// Exactly one float solver call of the entry. Real-time safe: yes (as Solver::solve / track).
 template <class R>
 SolveResult<float> call_f(SolverForF<R>& solver, const Entry<R>& e, const FloatEntry<R>& f, const SceneF& scene, QF<R>& q_out) noexcept {
-  if (e.poison == Poison::none) {
-    return e.entry == EntryPoint::solve ? solver.solve(f.target, f.q, scene, q_out) : solver.track(f.target, f.q, scene, f.dt_s, q_out);
-  }
-  const PoisonedView<SceneF, float> view(scene, e.poison);
-  return e.entry == EntryPoint::solve ? solver.solve(f.target, f.q, view, q_out) : solver.track(f.target, f.q, view, f.dt_s, q_out);
+  return call_inputs<float>(solver, e.entry, e.poison, f.target, f.q, f.dt_s, scene, q_out);
 }
 
-/// contract_violation in float: the same rules against the float inputs. Positions are compared
-/// in double with the model's (double) limits and v_max dt, the bounds the solver's inward
-/// rounding promises to keep exactly. Real-time safe: no.
+/// corpus.hpp's contract against the float inputs, with no slack on vmax dt: the solver's inward
+/// rounding of the velocity box promises the bound exactly. Real-time safe: no.
 template <class R>
 std::string contract_violation_f(const Entry<R>& e, const FloatEntry<R>& f, const SolveResult<float>& r, const QF<R>& q_out) {
-  const SolverParams<float>& p = f.params;
-  if (e.entry == EntryPoint::solve && r.iterations > p.max_iterations * (1 + p.max_restarts)) return "solve iterations over budget";
-  if (e.entry == EntryPoint::track && r.iterations > p.track_iterations + p.track_fallback_iterations) return "track iterations over budget";
-  if (r.restarts > p.max_restarts) return "restarts over budget";
-  for (int j = 0; j < R::kDof; ++j) {
-    const auto u = static_cast<std::size_t>(j);
-    const double q = static_cast<double>(q_out[j]);
-    if (!std::isfinite(q)) return "output not finite";
-    if (q < R::kQMin[u] || q > R::kQMax[u]) return "output outside the position limits";
-  }
-  if (e.expect_invalid != (r.status == Status::invalid_input)) return e.expect_invalid ? "not invalid_input" : "unexpected invalid_input";
-  for (int j = 0; j < R::kDof; ++j) {
-    const auto u = static_cast<std::size_t>(j);
-    const double q_in = static_cast<double>(f.q[j]);
-    const bool usable = std::isfinite(q_in) && q_in >= R::kQMin[u] && q_in <= R::kQMax[u];
-    if (e.expect_invalid && usable && q_out[j] != f.q[j]) return "invalid input: output is not the input";
-    if (!e.expect_invalid && e.entry == EntryPoint::track &&
-        std::abs(static_cast<double>(q_out[j]) - q_in) > R::Chain::kVMax[u] * static_cast<double>(f.dt_s))
-      return "track output beyond vmax dt";
-  }
-  return {};
+  return contract_violation_of<R>(e, f.params, f.q, static_cast<double>(f.dt_s), r, q_out, 0.0);
 }
 
 }  // namespace cfik::bench::worst_case

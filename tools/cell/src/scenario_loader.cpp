@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <initializer_list>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -116,19 +117,21 @@ std::string identifier(const YAML::Node& n, const std::string& field) {
   return v;
 }
 
-std::vector<double> numbers(const YAML::Node& n, const std::string& field, std::size_t length) {
+// A list of numbers (`length` of them unless 0), each in [lo, hi] (default: any finite one).
+std::vector<double> numbers(const YAML::Node& n, const std::string& field, std::size_t length,
+                            double lo = -std::numeric_limits<double>::infinity(),
+                            double hi = std::numeric_limits<double>::infinity(), const char* unit = "") {
   if (!n.IsSequence()) fail(n, field, "expected a list");
   if (length != 0 && n.size() != length) {
     fail(n, field, "expected " + std::to_string(length) + " entries, got " + std::to_string(n.size()));
   }
   std::vector<double> out;
-  for (std::size_t i = 0; i < n.size(); ++i) out.push_back(number(n[i], field + "[" + std::to_string(i) + "]"));
+  for (std::size_t i = 0; i < n.size(); ++i) out.push_back(number_in(n[i], field + "[" + std::to_string(i) + "]", lo, hi, unit));
   return out;
 }
 
 Eigen::Vector3d vec3(const YAML::Node& n, const std::string& field, double bound, const char* unit) {
-  const std::vector<double> v = numbers(n, field, 3);
-  for (std::size_t i = 0; i < 3; ++i) number_in(n[i], field + "[" + std::to_string(i) + "]", -bound, bound, unit);
+  const std::vector<double> v = numbers(n, field, 3, -bound, bound, unit);
   return {v[0], v[1], v[2]};
 }
 
@@ -247,8 +250,7 @@ Range range(const YAML::Node& parent, const char* key, Range fallback, double mi
   const std::string field = std::string("sweep.") + key;
   YAML::Node n = parent[key];
   if (!n) return fallback;
-  const std::vector<double> v = numbers(n, field, 2);
-  for (std::size_t i = 0; i < 2; ++i) number_in(n[i], field + "[" + std::to_string(i) + "]", min, max, unit);
+  const std::vector<double> v = numbers(n, field, 2, min, max, unit);
   if (v[0] > v[1]) fail(n, field, "expected [lo, hi] with lo <= hi");
   return {v[0], v[1]};
 }

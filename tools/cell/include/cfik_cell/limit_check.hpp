@@ -4,6 +4,8 @@
 // not show in the motion. Not real-time code.
 #pragma once
 
+#include <cmath>
+
 namespace cfik::cell {
 
 struct JointCycle {
@@ -28,12 +30,11 @@ inline bool violates_limits(const JointCycle& c, const JointBounds& b, double dt
   const double lo = b.q_min_rad - 1e-9 - 0.5 * b.resolution_rad;
   const double hi = b.q_max_rad + 1e-9 + 0.5 * b.resolution_rad;
   const double step = b.v_max_rad_s * dt_s * (1.0 + 1e-9) + 1e-12 + b.resolution_rad;
-  const auto abs = [](double x) { return x < 0.0 ? -x : x; };
   // Written so that a NaN anywhere is a violation.
   const bool inside = c.q_rad >= lo && c.q_rad <= hi;
-  const bool slow = abs(c.q_rad - c.q_prev_rad) <= step;
+  const bool slow = std::abs(c.q_rad - c.q_prev_rad) <= step;
   const bool command_inside = c.q_cmd_rad >= lo && c.q_cmd_rad <= hi;
-  const bool command_slow = c.hold || abs(c.q_cmd_rad - c.q_rad) <= step;
+  const bool command_slow = c.hold || std::abs(c.q_cmd_rad - c.q_rad) <= step;
   return !(inside && slow && command_inside && command_slow);
 }
 
