@@ -443,6 +443,7 @@ namespace {
 struct SlabRun {
   double gap0_m = 0.0, hand_gap_min_m = 0.0;
   int counts[5] = {};
+  int max_iterations = 0;
 };
 SlabRun run_toward_slab() {
   using Chain = cfik::model::iiwa7::Chain;
@@ -474,6 +475,7 @@ SlabRun run_toward_slab() {
     EXPECT_NE(r.status, cfik::Status::invalid_input);
     EXPECT_NE(r.status, cfik::Status::converged);
     ++out.counts[static_cast<int>(r.status)];
+    out.max_iterations = std::max(out.max_iterations, r.iterations);
     q = q_cmd;
     const auto c = centres_of<IiwaD>(q);
     for (int k = 0; k < Spheres::kSpheres; ++k) {
@@ -495,20 +497,23 @@ TEST(TrackStatic, NeverEntersABoxOnTheWayToTheTarget) {
   EXPECT_EQ(r.counts[static_cast<int>(cfik::Status::converged)], 0);
 }
 
-// DISABLED: a known limit of the solver (docs/solver.md, "Known limits"), kept so that a fix
-// shows. An arm that only held would pass the test above; this one asks that the hand really go
-// for the target, toward the slab, by collision-free steps. It does not: the first Newton step
-// from q_now moves the hand at about 1.6 m/s, whose swept path over tau = 2 s crosses the whole
-// slab, where the static psi (r - min sd) / tau saturates at (r + half thickness) / tau and has
-// no gradient; neither pass pulls the step back, and the arm holds 10 cm above the slab
-// (off_target, zero motion, every call).
+// The arm must really go for the target, toward the slab, by collision-free steps (an arm that
+// only held would pass the test above). Until 2026-12-24 it did not: the first Newton step from
+// q_now moves the hand at about 1.6 m/s, whose swept path over tau = 2 s crosses the whole slab,
+// where the static psi then in use, (r - min sd) / tau, saturated at (r + half thickness) / tau
+// and had no gradient; neither pass pulled the step back, and the arm held 10 cm above the slab
+// (off_target, zero motion, every call). Fixed by the inside-VO static psi (docs/collision.md,
+// section 2) and the line search of the second pass (docs/solver.md, "The second pass").
 // How close a correct solver can get: the velocity obstacle lets the gap g close at most at
-// g / tau, and the avoidance rows aim psi_clearance (0.01 m/s) below that, so over the 3 s here
-// g >= 0.02 + 0.08 exp(-t / tau) = 0.038 m at best (0.1 exp(-1.5) = 0.022 m with no clearance).
-// Half the initial gap is within reach of a solver that moves at two thirds of what is allowed.
-TEST(TrackStatic, DISABLED_ApproachesASlabBelowTheHand) {
+// g / tau, so over the 3 s here g >= 0.1 exp(-3 / 2) = 0.022 m, more with the clearance the
+// solver keeps below the boundary. Half the initial gap is within reach of a solver that moves
+// at two thirds of what is allowed.
+TEST(TrackStatic, ApproachesASlabBelowTheHand) {
   const SlabRun r = run_toward_slab();
   EXPECT_LT(r.hand_gap_min_m, 0.5 * r.gap0_m) << "the hand stayed " << r.hand_gap_min_m << " m above the box";
+  // The second pass is a line search here (holding is clear) and stops near the velocity
+  // obstacle's boundary: a blocked step does not spend the whole budget (8 + 8).
+  EXPECT_LT(r.max_iterations, 16);
   EXPECT_GE(r.counts[static_cast<int>(cfik::Status::off_target)], 270)
       << "hold " << r.counts[static_cast<int>(cfik::Status::hold)] << " evading " << r.counts[static_cast<int>(cfik::Status::evading)];
 }

@@ -281,6 +281,67 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
     return best;
   }
 
+  // The second pass when holding is clear (docs/solver.md, "The second pass"): the largest
+  // collision-free fraction of the task step at q_now. The first pass's iterates are thrown
+  // between the velocity obstacle and a step that undoes the motion when the allowed speed is far
+  // below the task step's (a wall the arm may approach only at gap / tau); along
+  // q_now + alpha dq, alpha in [0, 1], psi starts <= 0 (holding is clear) and the boundary lies
+  // in between, so a bracketed search finds a step that makes progress. Regula falsi on the
+  // worst psi aims at -psi_clearance / 2, kept inside the inner 90% of the bracket (bisection
+  // when a psi is not finite). The pass stops when the whole step is clear, the task is met, a
+  // clear iterate is within psi_clearance of the boundary, or the bracket is below 1e-3: a
+  // blocked step usually costs a few iterations, not the budget. Returns the best iterate in
+  // cand_ as track_pass does (better(): collision-free first, then the smallest V; q_now itself
+  // when nothing beats holding, as a pass that finds nothing).
+  template <class SceneT>
+  Eval track_line_search(const JointVector& q0, const SceneT* sc, const ConstraintConfig<S>& cfg,
+                         const Eval& ev_hold, int budget, int& iterations) noexcept {
+    cand_ = q0;
+    cand_centres_ = core_.centres();
+    Eval best = ev_hold;
+    if (budget <= 0 || !core_.compute_step(p_, ev_hold, false, AvoidMode::nullspace)) return best;
+    limit_track_step();
+    JointVector d = core_.dq();
+    S moved = S(0);
+    for (int i = 0; i < kDof; ++i) {
+      d[i] = solver_detail::clamp(q0[i] + d[i], lo_[i], hi_[i]) - q0[i];
+      const S m = std::abs(d[i]);
+      moved = m > moved ? m : moved;
+    }
+    if (!(moved > std::numeric_limits<S>::epsilon())) return best;
+    const S clearance = p_.psi_clearance;
+    S a = S(0), psi_a = ev_hold.psi_max, b = S(1), psi_b = S(0);
+    bool have_b = false;
+    S alpha = S(1);
+    for (int it = 0; it < budget; ++it) {
+      JointVector q;
+      for (int i = 0; i < kDof; ++i) q[i] = solver_detail::clamp(q0[i] + alpha * d[i], lo_[i], hi_[i]);
+      ++iterations;
+      const Eval ev = core_.evaluate(q, p_, sc, cfg, false);
+      if (!(ev.psi_max > S(0))) {
+        if (better(ev, best)) {
+          best = ev;
+          cand_ = q;
+          cand_centres_ = core_.centres();
+        }
+        a = alpha, psi_a = ev.psi_max;
+        if (!have_b || ev.task_ok || psi_a >= -clearance) break;
+      } else {
+        b = alpha, psi_b = ev.psi_max, have_b = true;
+      }
+      const S w = b - a;
+      if (!(w > S(1e-3))) break;
+      S next = a + S(0.5) * w;
+      if (std::isfinite(psi_a) && std::isfinite(psi_b) && psi_b > psi_a) {
+        next = a + w * ((S(-0.5) * clearance - psi_a) / (psi_b - psi_a));
+      }
+      const S lo_a = a + S(0.05) * w, hi_a = b - S(0.05) * w;
+      alpha = next < lo_a ? lo_a : (next > hi_a ? hi_a : next);
+    }
+    core_.centres() = cand_centres_;
+    return best;
+  }
+
   template <class SceneT>
   SolveResult<S> track_impl(const Target<S>& target, const JointVector& q_now, const SceneT* scene, S dt_s,
                             const Previous* prev, JointVector& q_cmd) noexcept {
@@ -323,14 +384,18 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
       Eval best = ev;
       bool safe = candidate_safe(ev, *scene, dt_s);
       // The null space could not clear the collision (unsafe), or clearing it there left no
-      // progress on the task: avoidance first (errata, fallback), and keep the better command.
+      // progress on the task: a second pass, and keep the better command. While holding is
+      // clear, a line search along the task step finds the largest safe part of it; while
+      // holding is predicted to collide, the arm must move away: avoidance first (errata,
+      // fallback).
       const bool stalled = !best.task_ok && !(best.V < ev_hold.V);
       if ((!safe || stalled) && mode() == AvoidMode::nullspace && p_.track_fallback_iterations > 0) {
         q_first_ = cand_;
         first_centres_ = core_.centres();
         core_.restore(hold_state_);
-        const Eval ev2 =
-            track_pass(q0, sc, cfg, AvoidMode::priority, ev_hold, p_.track_fallback_iterations, nullptr, r.iterations);
+        const Eval ev2 = !(ev_hold.psi_max > S(0))
+            ? track_line_search(q0, sc, cfg, ev_hold, p_.track_fallback_iterations, r.iterations)
+            : track_pass(q0, sc, cfg, AvoidMode::priority, ev_hold, p_.track_fallback_iterations, nullptr, r.iterations);
         const bool safe2 = candidate_safe(ev2, *scene, dt_s);
         if ((safe2 && (!safe || ev2.V < best.V)) || (!safe && !safe2 && ev2.psi_max < best.psi_max)) {
           best = ev2;
