@@ -437,54 +437,64 @@ TEST(TrackHold, HoldsWhenNoJointCanLowerPsi) {
 namespace {
 
 // A 0.6 x 0.6 x 0.1 m slab 10 cm below iiwa7's hand, the target 0.5 m straight down through it
-// (position mode): 300 track steps at 100 Hz. Returns the hand's smallest gap to the slab and
-// the status counts; fails the test if any sphere ever enters the slab (brute-force signed
-// distance).
+// (position mode): 300 track steps at 100 Hz, in the scalar of Arm (IiwaD, IiwaF). Returns the
+// hand's smallest gap to the slab, the status counts and the most iterations of a call; fails the
+// test if any sphere ever enters the slab (brute-force signed distance at 8 configurations along
+// each step's joint-space segment and at its end) or a command leaves the limits or vmax dt.
 struct SlabRun {
   double gap0_m = 0.0, hand_gap_min_m = 0.0;
   int counts[5] = {};
   int max_iterations = 0;
 };
+template <class Arm>
 SlabRun run_toward_slab() {
-  using Chain = cfik::model::iiwa7::Chain;
-  using Spheres = cfik::model::iiwa7::spheres_compact::Set;
-  using Sv = cfik::Solver<Chain, Spheres, double>;
+  using S = typename Arm::S;
+  using Chain = typename Arm::Chain;
+  using Spheres = typename Arm::Spheres;
+  using Sv = cfik::Solver<Chain, Spheres, S>;
   SlabRun out;
   Sv solver;
-  Sv::JointVector q;
-  q << 0.0, 0.6, 0.0, -1.2, 0.0, 0.9, 0.0;
-  const auto c0 = centres_of<IiwaD>(q);
-  auto target = target_of<IiwaD>(q);
+  typename Sv::JointVector q;
+  q << S(0.0), S(0.6), S(0.0), S(-1.2), S(0.0), S(0.9), S(0.0);
+  const auto c0 = centres_of<Arm>(q);
+  auto target = target_of<Arm>(q);
   target.mode = cfik::TaskMode::position;
-  target.X_BT.p.z() -= 0.5;  // straight down through the box
-  cfik::Scene<double> scene;
-  cfik::BoxObstacle<double> b;
-  b.X_BO.p = c0.col(6) - Eigen::Vector3d(0, 0, 0.055 + 0.1 + 0.05);
-  b.half_extents_m = Eigen::Vector3d(0.3, 0.3, 0.05);
+  target.X_BT.p.z() -= S(0.5);  // straight down through the box
+  cfik::Scene<S> scene;
+  cfik::BoxObstacle<S> b;
+  b.X_BO.p = Eigen::Vector3d(c0.col(6) - Eigen::Vector3d(0, 0, 0.055 + 0.1 + 0.05)).template cast<S>();
+  b.half_extents_m = Eigen::Matrix<S, 3, 1>(S(0.3), S(0.3), S(0.05));
   EXPECT_EQ(scene.add_box(b), cfik::AddResult::ok);
+  const Eigen::Vector3d box_p = b.X_BO.p.template cast<double>();
+  const Eigen::Vector3d box_h = b.half_extents_m.template cast<double>();
   auto box_sd = [&](const Eigen::Vector3d& x) {
-    const Eigen::Vector3d d = (x - b.X_BO.p).cwiseAbs() - b.half_extents_m;
+    const Eigen::Vector3d d = (x - box_p).cwiseAbs() - box_h;
     return d.cwiseMax(0.0).norm() + std::min(d.maxCoeff(), 0.0);
   };
   constexpr int kHand = 6;  // sphere T, the one above the box
   out.gap0_m = box_sd(c0.col(kHand)) - Spheres::kRadius[kHand];  // 0.1 m
   out.hand_gap_min_m = out.gap0_m;
   for (int step = 0; step < 300; ++step) {
-    Sv::JointVector q_cmd;
-    const auto r = solver.track(target, q, scene, 0.01, q_cmd);
+    typename Sv::JointVector q_cmd;
+    const auto r = solver.track(target, q, scene, S(0.01), q_cmd);
     EXPECT_NE(r.status, cfik::Status::invalid_input);
     EXPECT_NE(r.status, cfik::Status::converged);
     ++out.counts[static_cast<int>(r.status)];
     out.max_iterations = std::max(out.max_iterations, r.iterations);
-    q = q_cmd;
-    const auto c = centres_of<IiwaD>(q);
-    for (int k = 0; k < Spheres::kSpheres; ++k) {
-      EXPECT_GT(box_sd(c.col(k)), Spheres::kRadius[std::size_t(k)]) << "step " << step << " sphere " << k;
+    expect_step_ok<typename Sv::JointVector, Chain>(q, q_cmd, 0.01);
+    for (int k8 = 1; k8 <= 8; ++k8) {
+      const typename Sv::JointVector q_s = q + (S(k8) / S(8)) * (q_cmd - q);
+      const auto c = centres_of<Arm>(q_s);
+      for (int k = 0; k < Spheres::kSpheres; ++k) {
+        EXPECT_GT(box_sd(c.col(k)), Spheres::kRadius[std::size_t(k)]) << "step " << step << " sphere " << k << " at " << k8 << "/8";
+      }
     }
+    q = q_cmd;
+    const auto c = centres_of<Arm>(q);
     out.hand_gap_min_m = std::min(out.hand_gap_min_m, box_sd(c.col(kHand)) - Spheres::kRadius[kHand]);
   }
-  std::printf("[ info     ] hand gap %.4g -> %.4g m; off_target %d, evading %d, hold %d\n", out.gap0_m, out.hand_gap_min_m,
-              out.counts[1], out.counts[2], out.counts[3]);
+  std::printf("[ info     ] hand gap %.4g -> %.7g m; off_target %d, evading %d, hold %d; at most %d iterations a call\n",
+              out.gap0_m, out.hand_gap_min_m, out.counts[1], out.counts[2], out.counts[3], out.max_iterations);
   return out;
 }
 
@@ -493,30 +503,34 @@ SlabRun run_toward_slab() {
 TEST(TrackStatic, NeverEntersABoxOnTheWayToTheTarget) {
   // A box between the hand and a target: the arm never overlaps it (run_toward_slab checks every
   // step) and never reports the unreachable target converged.
-  const SlabRun r = run_toward_slab();
+  const SlabRun r = run_toward_slab<IiwaD>();
   EXPECT_EQ(r.counts[static_cast<int>(cfik::Status::converged)], 0);
 }
 
 // The arm must really go for the target, toward the slab, by collision-free steps (an arm that
 // only held would pass the test above). Until 2026-12-24 it did not: the first Newton step from
 // q_now moves the hand at about 1.6 m/s, whose swept path over tau = 2 s crosses the whole slab,
-// where the static psi then in use, (r - min sd) / tau, saturated at (r + half thickness) / tau
-// and had no gradient; neither pass pulled the step back, and the arm held 10 cm above the slab
-// (off_target, zero motion, every call). Fixed by the inside-VO static psi (docs/collision.md,
-// section 2) and the line search of the second pass (docs/solver.md, "The second pass").
+// where the static psi (r - min sd) / tau saturates at (r + half thickness) / tau and has no
+// gradient; neither pass pulled the step back, and the arm held 10 cm above the slab
+// (off_target, zero motion, every call, 16 iterations each). Fixed by the line search of the
+// second pass (docs/solver.md, "The second pass"), which needs no gradient.
 // How close a correct solver can get: the velocity obstacle lets the gap g close at most at
 // g / tau, so over the 3 s here g >= 0.1 exp(-3 / 2) = 0.022 m, more with the clearance the
 // solver keeps below the boundary. Half the initial gap is within reach of a solver that moves
 // at two thirds of what is allowed.
-TEST(TrackStatic, ApproachesASlabBelowTheHand) {
-  const SlabRun r = run_toward_slab();
+template <class Arm>
+void expect_approaches_slab() {
+  const SlabRun r = run_toward_slab<Arm>();
   EXPECT_LT(r.hand_gap_min_m, 0.5 * r.gap0_m) << "the hand stayed " << r.hand_gap_min_m << " m above the box";
+  EXPECT_GE(r.counts[static_cast<int>(cfik::Status::off_target)], 270)
+      << "hold " << r.counts[static_cast<int>(cfik::Status::hold)] << " evading " << r.counts[static_cast<int>(cfik::Status::evading)];
   // The second pass is a line search here (holding is clear) and stops near the velocity
   // obstacle's boundary: a blocked step does not spend the whole budget (8 + 8).
   EXPECT_LT(r.max_iterations, 16);
-  EXPECT_GE(r.counts[static_cast<int>(cfik::Status::off_target)], 270)
-      << "hold " << r.counts[static_cast<int>(cfik::Status::hold)] << " evading " << r.counts[static_cast<int>(cfik::Status::evading)];
 }
+
+TEST(TrackStatic, ApproachesASlabBelowTheHand) { expect_approaches_slab<IiwaD>(); }
+TEST(TrackStatic, ApproachesASlabBelowTheHandInFloat) { expect_approaches_slab<IiwaF>(); }
 
 // A sphere already inside a box, and a moving sphere obstacle that makes holding a predicted
 // collision, so that track may evade: an evading step must not push any sphere deeper into the

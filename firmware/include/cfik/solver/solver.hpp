@@ -281,18 +281,23 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
     return best;
   }
 
-  // The second pass when holding is clear (docs/solver.md, "The second pass"): the largest
-  // collision-free fraction of the task step at q_now. The first pass's iterates are thrown
-  // between the velocity obstacle and a step that undoes the motion when the allowed speed is far
-  // below the task step's (a wall the arm may approach only at gap / tau); along
-  // q_now + alpha dq, alpha in [0, 1], psi starts <= 0 (holding is clear) and the boundary lies
-  // in between, so a bracketed search finds a step that makes progress. Regula falsi on the
-  // worst psi aims at -psi_clearance / 2, kept inside the inner 90% of the bracket (bisection
-  // when a psi is not finite). The pass stops when the whole step is clear, the task is met, a
-  // clear iterate is within psi_clearance of the boundary, or the bracket is below 1e-3: a
-  // blocked step usually costs a few iterations, not the budget. Returns the best iterate in
-  // cand_ as track_pass does (better(): collision-free first, then the smallest V; q_now itself
-  // when nothing beats holding, as a pass that finds nothing).
+  // The second pass when holding is clear (docs/solver.md, "The second pass"): a collision-free
+  // part of the task step at q_now. The first pass's iterates are thrown between the velocity
+  // obstacle and a step that undoes the motion when the allowed speed is far below the task
+  // step's (a wall the arm may approach only at gap / tau); along q_now + alpha dq, alpha in
+  // [0, 1], psi starts <= 0 (holding is clear) and the boundary lies in between, so a bracketed
+  // search finds a step that makes progress without needing a gradient of psi. Regula falsi on
+  // the worst psi aims at kLineSearchAim psi_clearance, kept inside the bracket by
+  // kLineSearchInner of its width (bisection when a psi is not finite). The pass stops when the
+  // whole step is clear, the task is met, a clear iterate has psi >= -psi_clearance (any clear
+  // iterate is acceptable, as a first-pass iterate is: the rows aim at -psi_clearance but the
+  // final check asks psi <= 0), or the bracket is narrower than kLineSearchBracket: a blocked
+  // step usually costs a few iterations, not the budget. Returns the best iterate in cand_ as
+  // track_pass does (better(): collision-free first, then the smallest V, which is normally the
+  // largest clear alpha; q_now itself when nothing beats holding, as a pass that finds nothing).
+  static constexpr double kLineSearchAim = -0.5;
+  static constexpr double kLineSearchInner = 0.05;
+  static constexpr double kLineSearchBracket = 1e-3;
   template <class SceneT>
   Eval track_line_search(const JointVector& q0, const SceneT* sc, const ConstraintConfig<S>& cfg,
                          const Eval& ev_hold, int budget, int& iterations) noexcept {
@@ -309,7 +314,7 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
       moved = m > moved ? m : moved;
     }
     if (!(moved > std::numeric_limits<S>::epsilon())) return best;
-    const S clearance = p_.psi_clearance;
+    const S clearance_mps = p_.psi_clearance;
     S a = S(0), psi_a = ev_hold.psi_max, b = S(1), psi_b = S(0);
     bool have_b = false;
     S alpha = S(1);
@@ -325,17 +330,17 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
           cand_centres_ = core_.centres();
         }
         a = alpha, psi_a = ev.psi_max;
-        if (!have_b || ev.task_ok || psi_a >= -clearance) break;
+        if (!have_b || ev.task_ok || psi_a >= -clearance_mps) break;
       } else {
         b = alpha, psi_b = ev.psi_max, have_b = true;
       }
       const S w = b - a;
-      if (!(w > S(1e-3))) break;
+      if (!(w > S(kLineSearchBracket))) break;
       S next = a + S(0.5) * w;
       if (std::isfinite(psi_a) && std::isfinite(psi_b) && psi_b > psi_a) {
-        next = a + w * ((S(-0.5) * clearance - psi_a) / (psi_b - psi_a));
+        next = a + w * ((S(kLineSearchAim) * clearance_mps - psi_a) / (psi_b - psi_a));
       }
-      const S lo_a = a + S(0.05) * w, hi_a = b - S(0.05) * w;
+      const S lo_a = a + S(kLineSearchInner) * w, hi_a = b - S(kLineSearchInner) * w;
       alpha = next < lo_a ? lo_a : (next > hi_a ? hi_a : next);
     }
     core_.centres() = cand_centres_;
