@@ -307,13 +307,8 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
     if (budget <= 0 || !core_.compute_step(p_, ev_hold, false, AvoidMode::nullspace)) return best;
     limit_track_step();
     JointVector d = core_.dq();
-    S moved = S(0);
-    for (int i = 0; i < kDof; ++i) {
-      d[i] = solver_detail::clamp(q0[i] + d[i], lo_[i], hi_[i]) - q0[i];
-      const S m = std::abs(d[i]);
-      moved = m > moved ? m : moved;
-    }
-    if (!(moved > std::numeric_limits<S>::epsilon())) return best;
+    for (int i = 0; i < kDof; ++i) d[i] = solver_detail::clamp(q0[i] + d[i], lo_[i], hi_[i]) - q0[i];
+    if (!(d.cwiseAbs().maxCoeff() > std::numeric_limits<S>::epsilon())) return best;
     const S clearance_mps = p_.psi_clearance;
     S a = S(0), psi_a = ev_hold.psi_max, b = S(1), psi_b = S(0);
     bool have_b = false;
@@ -388,6 +383,7 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
       }
       Eval best = ev;
       bool safe = candidate_safe(ev, *scene, dt_s);
+      const bool hold_clear = !(ev_hold.psi_max > S(0));
       // The null space could not clear the collision (unsafe), or clearing it there left no
       // progress on the task: a second pass, and keep the better command. While holding is
       // clear, a line search along the task step finds the largest safe part of it; while
@@ -398,7 +394,7 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
         q_first_ = cand_;
         first_centres_ = core_.centres();
         core_.restore(hold_state_);
-        const Eval ev2 = !(ev_hold.psi_max > S(0))
+        const Eval ev2 = hold_clear
             ? track_line_search(q0, sc, cfg, ev_hold, p_.track_fallback_iterations, r.iterations)
             : track_pass(q0, sc, cfg, AvoidMode::priority, ev_hold, p_.track_fallback_iterations, nullptr, r.iterations);
         const bool safe2 = candidate_safe(ev2, *scene, dt_s);
@@ -416,7 +412,6 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
         fill(r, best);
         return r;
       }
-      const bool hold_clear = !(ev_hold.psi_max > S(0));
       // Holding is predicted to collide: a step that lowers the worst psi and makes no contact
       // worse than holding would (the arm may still be touched, but less) beats standing still.
       if (!hold_clear && best.psi_max < ev_hold.psi_max && !worse_than_hold_at(cand_, *scene, dt_s)) {
