@@ -120,11 +120,15 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
   using Centres = typename Base::Core::Centres;
 
   // track's workspace: the evaluation at q_now, the centres of the best and of the first pass's
-  // candidate (the safety checks read them).
+  // candidate (the safety checks read them), and the first pass's first Newton iterate with its
+  // worst psi (the line search's far end when it is predicted to collide).
   EvalState hold_state_{};
   JointVector q_warm_ = JointVector::Zero();
   Centres cand_centres_ = Centres::Zero();
   Centres first_centres_ = Centres::Zero();
+  JointVector q_newton_ = JointVector::Zero();
+  S psi_newton_ = S(0);
+  bool have_newton_ = false;
 
   template <class SceneT>
   SolveResult<S> solve_impl(const Target<S>& target, const JointVector& q_seed, const SceneT* scene,
@@ -231,7 +235,8 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
   // holds the evaluation at q_now (ev_now). With q_first, the first iteration goes there
   // instead of taking a Newton step (the warm start). Returns the best iterate in cand_ (its evaluation;
   // the core's centres are set back to its centres): the collision-free one (psi <= 0) with
-  // the smallest task error, else the one with the smallest worst psi.
+  // the smallest task error, else the one with the smallest worst psi. Keeps the first Newton
+  // iterate and its worst psi in q_newton_ / psi_newton_ (have_newton_).
   template <class SceneT>
   Eval track_pass(const JointVector& q_now, const SceneT* sc, const ConstraintConfig<S>& cfg, AvoidMode m,
                   const Eval& ev_now, int budget, const JointVector* q_first, int& iterations) noexcept {
@@ -241,6 +246,7 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
     cand_centres_ = core_.centres();
     Eval best = ev;
     bool best_is_last = true;
+    have_newton_ = false;
     for (int it = 0; it < budget; ++it) {
       if (ev.task_ok && !(ev.psi_max > S(0))) break;
       if (it == 0 && q_first != nullptr) {
@@ -268,6 +274,11 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
       }
       ++iterations;
       ev = core_.evaluate(q, p_, sc, cfg, false);
+      if (!have_newton_ && !(it == 0 && q_first != nullptr)) {
+        have_newton_ = true;
+        q_newton_ = q;
+        psi_newton_ = ev.psi_max;
+      }
       if (better(ev, best)) {
         best = ev;
         cand_ = q;
@@ -282,13 +293,20 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
   }
 
   // The second pass when holding is clear (docs/solver.md, "The second pass"): a collision-free
-  // part of the task step at q_now. The first pass's iterates are thrown between the velocity
+  // part of a step from q_now. The first pass's iterates are thrown between the velocity
   // obstacle and a step that undoes the motion when the allowed speed is far below the task
   // step's (a wall the arm may approach only at gap / tau); along q_now + alpha dq, alpha in
   // [0, 1], psi starts <= 0 (holding is clear) and the boundary lies in between, so a bracketed
-  // search finds a step that makes progress without needing a gradient of psi. Regula falsi on
-  // the worst psi aims at kLineSearchAim psi_clearance, kept inside the bracket by
-  // kLineSearchInner of its width (bisection when a psi is not finite). The pass stops when the
+  // search finds a step that makes progress without needing a gradient of psi. dq is the step
+  // to the first pass's first Newton iterate when that iterate is predicted to collide: its psi
+  // is already known, so the bracket [0, 1] is closed without evaluating alpha = 1 again (with
+  // the warm start that iterate is the warm motion plus a Newton step from there, which the
+  // search then shortens). Otherwise dq is the task step at q_now, and alpha = 1 is tried first.
+  // Regula falsi on the worst psi aims at kLineSearchAim psi_clearance, kept inside the bracket
+  // by kLineSearchInner of its width (bisection when a psi is not finite). psi rises steeply
+  // and then levels off along alpha (it is a distance to the cone's boundary in velocity
+  // space), so plain regula falsi keeps landing beyond the boundary: when the same end is kept
+  // twice in a row, its distance to the aim is halved (the Illinois rule). The pass stops when the
   // whole step is clear, the task is met, a clear iterate has psi >= -psi_clearance (any clear
   // iterate is acceptable, as a first-pass iterate is: the rows aim at -psi_clearance but the
   // final check asks psi <= 0), or the bracket is narrower than kLineSearchBracket: a blocked
@@ -304,15 +322,26 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
     cand_ = q0;
     cand_centres_ = core_.centres();
     Eval best = ev_hold;
-    if (budget <= 0 || !core_.compute_step(p_, ev_hold, false, AvoidMode::nullspace)) return best;
-    limit_track_step();
-    JointVector d = core_.dq();
-    for (int i = 0; i < kDof; ++i) d[i] = solver_detail::clamp(q0[i] + d[i], lo_[i], hi_[i]) - q0[i];
-    if (!(d.cwiseAbs().maxCoeff() > std::numeric_limits<S>::epsilon())) return best;
+    if (budget <= 0) return best;
     const S clearance_mps = p_.psi_clearance;
+    const S aim_mps = S(kLineSearchAim) * clearance_mps;
     S a = S(0), psi_a = ev_hold.psi_max, b = S(1), psi_b = S(0);
     bool have_b = false;
     S alpha = S(1);
+    JointVector d;
+    if (have_newton_ && psi_newton_ > S(0) && std::isfinite(psi_newton_)) {
+      d = q_newton_ - q0;  // both in the box, so is every point between
+      psi_b = psi_newton_;
+      have_b = true;
+      alpha = next_alpha(a, psi_a, b, psi_b, aim_mps);
+    } else {
+      if (!core_.compute_step(p_, ev_hold, false, AvoidMode::nullspace)) return best;
+      limit_track_step();
+      d = core_.dq();
+      for (int i = 0; i < kDof; ++i) d[i] = solver_detail::clamp(q0[i] + d[i], lo_[i], hi_[i]) - q0[i];
+    }
+    if (!(d.cwiseAbs().maxCoeff() > std::numeric_limits<S>::epsilon())) return best;
+    int kept = 0;  // the end kept by the last iterate: -1 a (it moved b), +1 b (it moved a)
     for (int it = 0; it < budget; ++it) {
       JointVector q;
       for (int i = 0; i < kDof; ++i) q[i] = solver_detail::clamp(q0[i] + alpha * d[i], lo_[i], hi_[i]);
@@ -326,20 +355,28 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
         }
         a = alpha, psi_a = ev.psi_max;
         if (!have_b || ev.task_ok || psi_a >= -clearance_mps) break;
+        if (kept == 1) psi_b = aim_mps + S(0.5) * (psi_b - aim_mps);
+        kept = 1;
       } else {
         b = alpha, psi_b = ev.psi_max, have_b = true;
+        if (kept == -1) psi_a = aim_mps + S(0.5) * (psi_a - aim_mps);
+        kept = -1;
       }
-      const S w = b - a;
-      if (!(w > S(kLineSearchBracket))) break;
-      S next = a + S(0.5) * w;
-      if (std::isfinite(psi_a) && std::isfinite(psi_b) && psi_b > psi_a) {
-        next = a + w * ((S(kLineSearchAim) * clearance_mps - psi_a) / (psi_b - psi_a));
-      }
-      const S lo_a = a + S(kLineSearchInner) * w, hi_a = b - S(kLineSearchInner) * w;
-      alpha = next < lo_a ? lo_a : (next > hi_a ? hi_a : next);
+      if (!(b - a > S(kLineSearchBracket))) break;
+      alpha = next_alpha(a, psi_a, b, psi_b, aim_mps);
     }
     core_.centres() = cand_centres_;
     return best;
+  }
+
+  // The regula falsi point of [a, b] for psi = aim_mps, kept kLineSearchInner of the width inside
+  // the bracket; the midpoint when a psi is not finite or psi does not rise from a to b.
+  static S next_alpha(S a, S psi_a, S b, S psi_b, S aim_mps) noexcept {
+    const S w = b - a;
+    S next = a + S(0.5) * w;
+    if (std::isfinite(psi_a) && std::isfinite(psi_b) && psi_b > psi_a) next = a + w * ((aim_mps - psi_a) / (psi_b - psi_a));
+    const S lo_a = a + S(kLineSearchInner) * w, hi_a = b - S(kLineSearchInner) * w;
+    return next < lo_a ? lo_a : (next > hi_a ? hi_a : next);
   }
 
   template <class SceneT>
