@@ -437,7 +437,8 @@ TEST(TrackHold, HoldsWhenNoJointCanLowerPsi) {
 namespace {
 
 // A 0.6 x 0.6 x 0.1 m slab 10 cm below iiwa7's hand, the target 0.5 m straight down through it
-// (position mode): 300 track steps at 100 Hz, in the scalar of Arm (IiwaD, IiwaF). Returns the
+// (position mode): 300 track steps at 100 Hz, in the scalar of Arm (IiwaD, IiwaF), with the
+// solver parameters p (the default unless given). Returns the
 // hand's smallest gap to the slab, the status counts and the most iterations of a call; fails the
 // test if any sphere ever enters the slab (brute-force signed distance at 8 configurations along
 // each step's joint-space segment and at its end) or a command leaves the limits or vmax dt.
@@ -447,13 +448,13 @@ struct SlabRun {
   int max_iterations = 0;
 };
 template <class Arm>
-SlabRun run_toward_slab() {
+SlabRun run_toward_slab(const cfik::SolverParams<typename Arm::S>& p = {}) {
   using S = typename Arm::S;
   using Chain = typename Arm::Chain;
   using Spheres = typename Arm::Spheres;
   using Sv = cfik::Solver<Chain, Spheres, S>;
   SlabRun out;
-  Sv solver;
+  Sv solver(p);
   typename Sv::JointVector q;
   q << S(0.0), S(0.6), S(0.0), S(-1.2), S(0.0), S(0.9), S(0.0);
   const auto c0 = centres_of<Arm>(q);
@@ -531,6 +532,25 @@ void expect_approaches_slab() {
 
 TEST(TrackStatic, ApproachesASlabBelowTheHand) { expect_approaches_slab<IiwaD>(); }
 TEST(TrackStatic, ApproachesASlabBelowTheHandInFloat) { expect_approaches_slab<IiwaF>(); }
+
+// The same approach with a second pass of 3 evaluations (track_fallback_iterations: 3): the line
+// search must find a collision-free part of the step in 3 tries. It does since it closes its
+// bracket with the first pass's first Newton iterate (whose psi is known, so no evaluation is
+// spent on the full step again) and keeps regula falsi from landing inside the velocity
+// obstacle every time (the Illinois rule; docs/solver.md, "The bracket from the first pass").
+// Before that, the gap stayed at 0.1 m at 8 + 3 (and 4 + 3; checked in double).
+template <class Arm>
+void expect_approaches_slab_in_three_tries() {
+  cfik::SolverParams<typename Arm::S> p;
+  p.track_fallback_iterations = 3;
+  const SlabRun r = run_toward_slab<Arm>(p);
+  EXPECT_LT(r.hand_gap_min_m, 0.5 * r.gap0_m) << "the hand stayed " << r.hand_gap_min_m << " m above the box";
+  EXPECT_GE(r.counts[static_cast<int>(cfik::Status::off_target)], 270);
+  EXPECT_LE(r.max_iterations, p.track_iterations + p.track_fallback_iterations);
+}
+
+TEST(TrackStatic, ApproachesASlabWithThreeLineSearchTries) { expect_approaches_slab_in_three_tries<IiwaD>(); }
+TEST(TrackStatic, ApproachesASlabWithThreeLineSearchTriesInFloat) { expect_approaches_slab_in_three_tries<IiwaF>(); }
 
 // A sphere already inside a box, and a moving sphere obstacle that makes holding a predicted
 // collision, so that track may evade: an evading step must not push any sphere deeper into the
