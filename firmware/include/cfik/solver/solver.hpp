@@ -423,7 +423,8 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
       const bool hold_clear = !(ev_hold.psi_max > S(0));
       // The null space could not clear the collision (unsafe), or clearing it there left no
       // progress on the task: a second pass, and keep the better command. While holding is
-      // clear, a line search along the task step finds the largest safe part of it; while
+      // clear, a line search along a step from q_now (toward the first pass's first Newton
+      // iterate, else the task step) finds a safe part of it; while
       // holding is predicted to collide, the arm must move away: avoidance first (errata,
       // fallback).
       const bool stalled = !best.task_ok && !(best.V < ev_hold.V);
