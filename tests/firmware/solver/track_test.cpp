@@ -440,9 +440,10 @@ namespace {
 // (position mode): 300 track steps at 100 Hz, in the scalar of Arm (IiwaD, IiwaF), with the
 // solver parameters p (the default unless given); with told_previous, each call is told the one
 // before (TrackPrevious, as the control loop tells it), so the default warm start is in play.
-// Returns the hand's smallest gap to the slab, the status counts and the most iterations of a call; fails the
-// test if any sphere ever enters the slab (brute-force signed distance at 8 configurations along
-// each step's joint-space segment and at its end) or a command leaves the limits or vmax dt.
+// Returns the hand's smallest gap to the slab, the status counts and the most iterations of a
+// call; fails the test if any sphere ever enters the slab (brute-force signed distance at 8
+// configurations along each step's joint-space segment and at its end) or a command leaves the
+// limits or vmax dt.
 struct SlabRun {
   double gap0_m = 0.0, hand_gap_min_m = 0.0;
   int counts[5] = {};
@@ -525,12 +526,15 @@ TEST(TrackStatic, NeverEntersABoxOnTheWayToTheTarget) {
 // g / tau, so over the 3 s here g >= 0.1 exp(-3 / 2) = 0.022 m, more with the clearance the
 // solver keeps below the boundary. Half the initial gap is within reach of a solver that moves
 // at two thirds of what is allowed.
-template <class Arm>
-void expect_approaches_slab(bool told_previous = false) {
-  const SlabRun r = run_toward_slab<Arm>({}, told_previous);
+void expect_halves_the_gap(const SlabRun& r) {
   EXPECT_LT(r.hand_gap_min_m, 0.5 * r.gap0_m) << "the hand stayed " << r.hand_gap_min_m << " m above the box";
   EXPECT_GE(r.counts[static_cast<int>(cfik::Status::off_target)], 270)
       << "hold " << r.counts[static_cast<int>(cfik::Status::hold)] << " evading " << r.counts[static_cast<int>(cfik::Status::evading)];
+}
+template <class Arm>
+void expect_approaches_slab(bool told_previous = false) {
+  const SlabRun r = run_toward_slab<Arm>({}, told_previous);
+  expect_halves_the_gap(r);
   // The second pass is a line search here (holding is clear) and stops near the velocity
   // obstacle's boundary: a blocked step does not spend the whole budget (8 + 8).
   EXPECT_LT(r.max_iterations, 16);
@@ -554,13 +558,12 @@ template <class Arm>
 void expect_approaches_slab_in_three_tries() {
   cfik::SolverParams<typename Arm::S> p;
   p.track_fallback_iterations = 3;
-  const SlabRun r = run_toward_slab<Arm>(p);
-  EXPECT_LT(r.hand_gap_min_m, 0.5 * r.gap0_m) << "the hand stayed " << r.hand_gap_min_m << " m above the box";
-  EXPECT_GE(r.counts[static_cast<int>(cfik::Status::off_target)], 270);
+  expect_halves_the_gap(run_toward_slab<Arm>(p));
 }
 
 TEST(TrackStatic, ApproachesASlabWithThreeLineSearchTries) { expect_approaches_slab_in_three_tries<IiwaD>(); }
 TEST(TrackStatic, ApproachesASlabWithThreeLineSearchTriesInFloat) { expect_approaches_slab_in_three_tries<IiwaF>(); }
+
 // A sphere already inside a box, and a moving sphere obstacle that makes holding a predicted
 // collision, so that track may evade: an evading step must not push any sphere deeper into the
 // box (holding keeps that penetration as it is). Brute-force box signed distance, random cases.

@@ -46,8 +46,10 @@ struct SolverParams {
   int track_iterations = 8;
   /// track: iterations of the second pass, which runs only when the first cannot clear a
   /// predicted collision or makes no progress (fixed budget, >= 0; 0: no second pass): a line
-  /// search along the task step while holding is clear, else the avoidance-first pass. A call
-  /// runs at most track_iterations + track_fallback_iterations iterations.
+  /// search along a step from q_now while holding is clear (toward the first pass's first
+  /// Newton iterate when that one is predicted to collide, else the task step), else the
+  /// avoidance-first pass. A call runs at most track_iterations + track_fallback_iterations
+  /// iterations.
   int track_fallback_iterations = 8;
   /// track, near an obstacle (some pair within the avoidance band): each iteration's
   /// end-effector task step is scaled so that no joint moves more than this fraction of

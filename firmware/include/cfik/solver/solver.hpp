@@ -121,14 +121,14 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
 
   // track's workspace: the evaluation at q_now, the centres of the best and of the first pass's
   // candidate (the safety checks read them), and the first pass's first Newton iterate with its
-  // worst psi (the line search's far end when it is predicted to collide).
+  // worst psi (the line search's far end when it is predicted to collide; psi_newton_ is -inf
+  // when the pass made no Newton iterate).
   EvalState hold_state_{};
   JointVector q_warm_ = JointVector::Zero();
   Centres cand_centres_ = Centres::Zero();
   Centres first_centres_ = Centres::Zero();
   JointVector q_newton_ = JointVector::Zero();
-  S psi_newton_ = S(0);
-  bool have_newton_ = false;
+  S psi_newton_ = -std::numeric_limits<S>::infinity();
 
   template <class SceneT>
   SolveResult<S> solve_impl(const Target<S>& target, const JointVector& q_seed, const SceneT* scene,
@@ -236,7 +236,7 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
   // instead of taking a Newton step (the warm start). Returns the best iterate in cand_ (its evaluation;
   // the core's centres are set back to its centres): the collision-free one (psi <= 0) with
   // the smallest task error, else the one with the smallest worst psi. Keeps the first Newton
-  // iterate and its worst psi in q_newton_ / psi_newton_ (have_newton_).
+  // iterate and its worst psi in q_newton_ / psi_newton_.
   template <class SceneT>
   Eval track_pass(const JointVector& q_now, const SceneT* sc, const ConstraintConfig<S>& cfg, AvoidMode m,
                   const Eval& ev_now, int budget, const JointVector* q_first, int& iterations) noexcept {
@@ -246,7 +246,10 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
     cand_centres_ = core_.centres();
     Eval best = ev;
     bool best_is_last = true;
-    have_newton_ = false;
+    psi_newton_ = -std::numeric_limits<S>::infinity();
+    // Every iteration that does not break evaluates, so the first Newton iterate is iteration 0,
+    // or 1 after the warm iterate.
+    const int first_newton = q_first != nullptr ? 1 : 0;
     for (int it = 0; it < budget; ++it) {
       if (ev.task_ok && !(ev.psi_max > S(0))) break;
       if (it == 0 && q_first != nullptr) {
@@ -274,8 +277,7 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
       }
       ++iterations;
       ev = core_.evaluate(q, p_, sc, cfg, false);
-      if (!have_newton_ && !(it == 0 && q_first != nullptr)) {
-        have_newton_ = true;
+      if (it == first_newton) {
         q_newton_ = q;
         psi_newton_ = ev.psi_max;
       }
@@ -329,7 +331,7 @@ class Solver : private solver_detail::SolverBase<Chain, Spheres, S> {
     bool have_b = false;
     S alpha = S(1);
     JointVector d;
-    if (have_newton_ && psi_newton_ > S(0) && std::isfinite(psi_newton_)) {
+    if (psi_newton_ > S(0) && std::isfinite(psi_newton_)) {
       d = q_newton_ - q0;  // both in the box, so is every point between
       psi_b = psi_newton_;
       have_b = true;
