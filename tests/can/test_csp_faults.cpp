@@ -401,7 +401,7 @@ TEST(CspFaults, GarbageFromTheDrivesNeverCrashesAndNeverMovesAJoint) {
 TEST(CspFaults, RandomFramesInjectedNeverChangeTheTargets) {
   // The loop keeps asking for motion (a ramp of 1 mrad = 10 counts per cycle), so a cycle that
   // holds and one that follows send different targets: every cycle whose read was not ok must
-  // repeat the last target, every ok one must send a new one.
+  // put the last target on the wire again, every ok one a new one.
   Harness h;
   bring_up(h);
   h.command_measured();
@@ -421,17 +421,20 @@ TEST(CspFaults, RandomFramesInjectedNeverChangeTheTargets) {
     if (co::classify_cob_id(f.id).kind == co::CobKind::tpdo && f.len == 6) f.data[0] = 0x01, f.data[1] = 0;
     ASSERT_EQ(h.bus.endpoint(2)->send(f), hal::SendStatus::ok);
     if (i % 10 == 9) {
-      std::vector<std::int32_t> before(h.n);
-      for (std::size_t j = 0; j < h.n; ++j) before[j] = h.master->diagnostics(j).last_target;
       ++cycle;
       for (std::size_t j = 0; j < h.n; ++j) h.commands[j].position_rad = base[j] + 0.001 * cycle;
       const Result r = h.step();
+      // On the wire (the RPDOs the master put on the bus this cycle, decoded by the harness),
+      // not the master's own diagnostics, which a bug could leave in step with a wrong frame.
+      ASSERT_EQ(h.gate.sent_dropped, 0u);
       for (std::size_t j = 0; j < h.n; ++j) {
-        const std::int32_t t = h.master->diagnostics(j).last_target;
+        ASSERT_EQ(h.wire_rpdos[j], 1) << "cycle " << cycle << " joint " << j << ": RPDOs sent";
+        ASSERT_TRUE(h.wire_target_before[j].has_value()) << "joint " << j;
+        const std::int32_t t = *h.wire_target[j], before = *h.wire_target_before[j];
         if (r != Result::ok) {
-          EXPECT_EQ(t, before[j]) << "cycle " << cycle << " joint " << j << ": read " << hal::to_string(r);
+          EXPECT_EQ(t, before) << "cycle " << cycle << " joint " << j << ": read " << hal::to_string(r);
         } else {
-          EXPECT_NE(t, before[j]) << "cycle " << cycle << " joint " << j;
+          EXPECT_NE(t, before) << "cycle " << cycle << " joint " << j;
         }
       }
       if (r != Result::ok) ++held; else ++followed;
