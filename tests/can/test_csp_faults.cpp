@@ -516,6 +516,60 @@ TEST(CspSafety, AnRpdoThatCannotBeSentDoesNotMoveTheStepLimitBase) {
       << "the first RPDO after the blocked ones";
 }
 
+// A write whose RPDOs went out but whose SYNC could not: the drives have latched the new
+// targets and apply them at the next SYNC that goes out. write() returns retry, so ControlLoop
+// keeps its older command as the hold; if the master sent that one next, a drive whose RPDO then
+// failed would apply the latched target while the others went back, and the arm would move one
+// way and then the other. The master holds at the targets it last sent instead (the next read
+// is stale, so no new target is taken), whatever the loop asks and whichever RPDO fails: every
+// drive applies the new target, and the next good read reports it.
+TEST(CspSafety, TargetsLatchedBeforeAFailedSyncAreHeldNotReversed) {
+  Harness h;
+  bring_up(h);
+  h.command_measured();
+  ASSERT_EQ(h.step(), Result::ok);
+  std::vector<double> old_rad(h.n);
+  std::vector<std::int32_t> old_counts(h.n), new_counts(h.n);
+  for (std::size_t j = 0; j < h.n; ++j) {
+    old_rad[j] = h.commands[j].position_rad;
+    old_counts[j] = h.sim->node(j).demand_counts;
+    h.commands[j].position_rad = old_rad[j] + 0.005;  // 50 counts: a new target
+  }
+  h.gate.block_id = co::cob::kSync;
+  h.gate.block_sends = true;
+  ASSERT_EQ(h.step(), Result::ok);
+  ASSERT_GE(h.gate.blocked, 1u) << "the SYNC was refused";
+  for (std::size_t j = 0; j < h.n; ++j) {
+    ASSERT_EQ(h.wire_rpdos[j], 1) << "joint " << j;
+    new_counts[j] = *h.wire_target[j];
+    ASSERT_NE(new_counts[j], old_counts[j]) << "joint " << j;
+    EXPECT_EQ(h.sim->node(j).received_target, new_counts[j]) << "joint " << j << ": latched";
+    EXPECT_EQ(h.sim->node(j).demand_counts, old_counts[j]) << "joint " << j << ": not applied without a SYNC";
+  }
+  // The loop holds at its last accepted command (the old one); joint 0's RPDO cannot go out,
+  // the SYNC can.
+  for (std::size_t j = 0; j < h.n; ++j) h.commands[j].position_rad = old_rad[j];
+  h.gate.block_id = co::rpdo_cob_id(1, h.options.joints[0].node_id);
+  EXPECT_EQ(h.step(), Result::retry) << "no TPDO answered the refused SYNC";
+  bool sync_out = false;
+  for (const auto& f : h.gate.sent) sync_out = sync_out || f.id == co::cob::kSync;
+  ASSERT_TRUE(sync_out);
+  EXPECT_EQ(h.wire_rpdos[0], 0);
+  for (std::size_t j = 1; j < h.n; ++j) EXPECT_EQ(*h.wire_target[j], new_counts[j]) << "joint " << j << ": the master's hold";
+  for (std::size_t j = 0; j < h.n; ++j) EXPECT_EQ(h.sim->node(j).demand_counts, new_counts[j]) << "joint " << j;
+  // Back to normal: the first good read reports the new targets. ControlLoop takes its command
+  // from that reading (a hold there is the reading itself); its last accepted command (the old
+  // one) is sent only in a cycle whose read failed, which the master replaces by its own hold,
+  // as above. So nothing goes back to the old targets.
+  h.gate.block_sends = false;
+  ASSERT_EQ(h.step(), Result::ok);
+  for (std::size_t j = 0; j < h.n; ++j) {
+    double q = 0.0;
+    ASSERT_EQ(co::counts_to_radians(h.options.joints[j].scaling, new_counts[j], &q), co::UnitStatus::ok);
+    EXPECT_NEAR(h.states[j].position_rad, q, 1e-6) << "joint " << j;
+  }
+}
+
 // Every send blocked, the SYNC too: no TPDO comes back. The drives' own heartbeats go on, so
 // only the missed TPDOs tell: stale, then timeout, exactly as when the drive goes quiet.
 TEST(CspFaults, ASyncThatCannotBeSentCountsAsAMissedCycle) {
