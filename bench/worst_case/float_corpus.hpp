@@ -42,34 +42,11 @@ inline Pose<float> to_float(const Pose<double>& X) {
 
 }  // namespace float_detail
 
-/// The parameters rounded to float, field by field (SolverParams has no converting constructor).
-/// A field added to SolverParams must be added here too. Real-time safe: no.
+/// The parameters rounded to float (SolverParams::cast), with the stall ratio kept finite (see
+/// the top of the file). Real-time safe: no.
 inline SolverParams<float> to_float(const SolverParams<double>& d) {
-  SolverParams<float> f;
-  f.tau_s = static_cast<float>(d.tau_s);
-  f.gamma = static_cast<float>(d.gamma);
-  f.eps_pos_m = static_cast<float>(d.eps_pos_m);
-  f.eps_rot_rad = static_cast<float>(d.eps_rot_rad);
-  f.nr_factor = static_cast<float>(d.nr_factor);
-  f.margin_m = static_cast<float>(d.margin_m);
-  f.eps_pose_norm = static_cast<float>(d.eps_pose_norm);
-  f.damping = static_cast<float>(d.damping);
-  f.damping_error_gain = static_cast<float>(d.damping_error_gain);
-  f.max_step_rad = static_cast<float>(d.max_step_rad);
-  f.max_iterations = d.max_iterations;
-  f.max_restarts = d.max_restarts;
-  f.stall_window = d.stall_window;
-  f.stall_ratio = static_cast<float>(std::min(d.stall_ratio, 1e18));  // see the top of the file
-  f.track_iterations = d.track_iterations;
-  f.track_fallback_iterations = d.track_fallback_iterations;
-  f.track_task_fraction = static_cast<float>(d.track_task_fraction);
-  f.track_warm_start = d.track_warm_start;
-  f.track_warm_beta = static_cast<float>(d.track_warm_beta);
-  f.seed = d.seed;
-  f.solve_dt_s = static_cast<float>(d.solve_dt_s);
-  f.nullspace_avoidance = d.nullspace_avoidance;
-  f.psi_clearance = static_cast<float>(d.psi_clearance);
-  f.self_owner = d.self_owner;
+  SolverParams<float> f = d.cast<float>();
+  f.stall_ratio = static_cast<float>(std::min(d.stall_ratio, 1e18));
   return f;
 }
 

@@ -10,8 +10,9 @@
 #   cfik_solver_worst_case_test the budget contract over bench/worst_case's corpus (both arms)
 #   cfik_solver_cholesky_test  the fixed-size Cholesky against Eigen::LLT and A = L L^T
 #   cfik_solver_dls_test       damped least squares: residuals of the normal equations
+#   cfik_solver_params_test    SolverParams::cast carries every field to the other scalar type
 #
-# The last two are small binaries of their own (no Solver in them). The first eight are one
+# The last three are small binaries of their own (no Solver in them). The first eight are one
 # binary, cfik_solver_tests, compiled as one translation unit (UNITY_BUILD): every file
 # instantiates the same Solver<arm, spheres, float/double> and its Eigen expressions, which is
 # nearly all of a file's compile time, so one unit compiles them once instead of eight times.
@@ -49,3 +50,4 @@ cfik_add_gtest_cases_cover(cfik_solver_tests_all_selected TARGET cfik_solver_tes
 
 cfik_add_gtest(cfik_solver_cholesky_test SOURCES cholesky_test.cpp LIBS cfik_firmware LABELS unit)
 cfik_add_gtest(cfik_solver_dls_test SOURCES dls_test.cpp LIBS cfik_firmware LABELS unit)
+cfik_add_gtest(cfik_solver_params_test SOURCES params_test.cpp LIBS cfik_firmware LABELS unit)

@@ -77,6 +77,39 @@ struct SolverParams {
   S psi_clearance = S(0.01);
   /// Scene spheres whose owner equals this (>= 0) are ignored (the arm's own published spheres).
   int self_owner = -1;
+
+  /// The same parameters in scalar type T: every real field converted, the counts, flags and
+  /// the seed copied. Kept next to the fields so that a field added above is added here too.
+  /// Real-time safe: yes.
+  template <typename T>
+  SolverParams<T> cast() const noexcept {
+    SolverParams<T> t;
+    t.tau_s = static_cast<T>(tau_s);
+    t.gamma = static_cast<T>(gamma);
+    t.eps_pos_m = static_cast<T>(eps_pos_m);
+    t.eps_rot_rad = static_cast<T>(eps_rot_rad);
+    t.nr_factor = static_cast<T>(nr_factor);
+    t.margin_m = static_cast<T>(margin_m);
+    t.eps_pose_norm = static_cast<T>(eps_pose_norm);
+    t.damping = static_cast<T>(damping);
+    t.damping_error_gain = static_cast<T>(damping_error_gain);
+    t.max_step_rad = static_cast<T>(max_step_rad);
+    t.max_iterations = max_iterations;
+    t.max_restarts = max_restarts;
+    t.stall_window = stall_window;
+    t.stall_ratio = static_cast<T>(stall_ratio);
+    t.track_iterations = track_iterations;
+    t.track_fallback_iterations = track_fallback_iterations;
+    t.track_task_fraction = static_cast<T>(track_task_fraction);
+    t.track_warm_start = track_warm_start;
+    t.track_warm_beta = static_cast<T>(track_warm_beta);
+    t.seed = seed;
+    t.solve_dt_s = static_cast<T>(solve_dt_s);
+    t.nullspace_avoidance = nullspace_avoidance;
+    t.psi_clearance = static_cast<T>(psi_clearance);
+    t.self_owner = self_owner;
+    return t;
+  }
 };
 
 enum class TaskMode : std::uint8_t {
