@@ -1,6 +1,7 @@
 // SolverParams::cast: every field reaches the other scalar type with its own value. Each field
 // is set to a value unlike its default and unlike every other field's, so a field left out of
-// the cast (it keeps its default) or copied from another field fails here.
+// the cast (it keeps its default) or copied from another field fails here. A field added to
+// SolverParams must be added to cast() and to the three lists below.
 #include "cfik/solver/params.hpp"
 
 #include <gtest/gtest.h>
@@ -69,7 +70,8 @@ void expect_same(const cfik::SolverParams<double>& d, const cfik::SolverParams<T
 
 TEST(SolverParamsCast, EveryFieldReachesFloat) {
   const cfik::SolverParams<double> d = distinct_params();
-  expect_same(d, d.cast<float>(), 1e-7);  // every value above is exact in float, except the eps
+  // The dyadic values are exact in float; the others round by at most 2^-24 (6e-8) relative.
+  expect_same(d, d.cast<float>(), 1e-7);
 }
 
 TEST(SolverParamsCast, EveryFieldSurvivesTheRoundTrip) {
