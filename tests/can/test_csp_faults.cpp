@@ -688,6 +688,7 @@ TEST(CspRealTime, ReadAndWriteDoNotAllocate) {
     }
   });
   EXPECT_EQ(allocs, 0u);
+  EXPECT_TRUE(counter_sees_allocations()) << "the count above proves nothing";
 }
 
 }  // namespace

@@ -170,6 +170,7 @@ TEST(MemoryBus, NoHeapAfterConstruction) {
     }
   });
   EXPECT_EQ(n, 0u);
+  EXPECT_TRUE(test::counter_sees_allocations()) << "the count above proves nothing";
 }
 
 }  // namespace
