@@ -73,11 +73,13 @@ struct Harness {
   // step so far, and that target as it was before the last step.
   std::vector<int> wire_rpdos;
   std::vector<std::optional<std::int32_t>> wire_target, wire_target_before;
+  /// The controlword of the last RPDO on the wire, and as it was before the last step.
+  std::vector<std::optional<std::uint16_t>> wire_controlword, wire_controlword_before;
 
   explicit Harness(std::size_t joints = 3, std::uint32_t hb_timeout_us = 50000, std::uint32_t tpdo_timeout = 3,
                    double lag_s = 0.0)
       : n(joints), states(joints), commands(joints), wire_rpdos(joints, 0), wire_target(joints),
-        wire_target_before(joints) {
+        wire_target_before(joints), wire_controlword(joints), wire_controlword_before(joints) {
     options.joint_count = n;
     options.heartbeat_timeout_us = hb_timeout_us;
     options.tpdo_timeout_cycles = tpdo_timeout;
@@ -139,6 +141,7 @@ struct Harness {
   /// Fills wire_* from the frames the master sent this step (see GatedTransport::sent).
   void decode_sent_rpdos() {
     wire_target_before = wire_target;
+    wire_controlword_before = wire_controlword;
     for (auto& c : wire_rpdos) c = 0;
     for (const hal::CanFrame& f : gate.sent) {
       const co::CobId id = co::classify_cob_id(f.id);
@@ -149,6 +152,7 @@ struct Harness {
         if (co::decode_rpdo(f, id.pdo, id.node, &c) != co::CodecStatus::ok) continue;
         ++wire_rpdos[j];
         wire_target[j] = c.target_position;
+        wire_controlword[j] = c.controlword;
       }
     }
   }

@@ -156,7 +156,9 @@ TEST(CspFaults, TpdoTimeoutReportsJointQuickStopsItAndRecovers) {
   EXPECT_EQ(h.states[1].health, JointHealth::timeout);
   EXPECT_EQ(h.states[1].fault_code, 0x8250);
   expect_all_holding(h);
-  EXPECT_EQ(h.master->diagnostics(1).last_controlword, co::cw::kQuickStopCmd) << "transition 11";
+  ASSERT_TRUE(h.wire_controlword[1].has_value());
+  EXPECT_EQ(*h.wire_controlword[1], co::cw::kQuickStopCmd) << "transition 11, on the wire";
+  EXPECT_EQ(*h.wire_controlword[0], co::cw::kEnableOperationCmd) << "the others are only held";
   EXPECT_GE(h.master->counters().quick_stops_sent, 1u);
   // The drive comes back: quick stop active -> 12 -> 2 -> 3 -> 4.
   h.sim->apply(fault(11, FaultKind::silent, false));
@@ -205,7 +207,8 @@ TEST(CspFaults, HeartbeatTimeoutIsATimeoutWithTheHeartbeatCode) {
   EXPECT_EQ(h.states[2].health, JointHealth::timeout);
   EXPECT_EQ(h.states[2].fault_code, 0x8130);
   expect_all_holding(h);
-  EXPECT_EQ(h.master->diagnostics(2).last_controlword, co::cw::kQuickStopCmd);
+  ASSERT_TRUE(h.wire_controlword[2].has_value());
+  EXPECT_EQ(*h.wire_controlword[2], co::cw::kQuickStopCmd) << "on the wire";
   h.sim->apply(fault(12, FaultKind::silent, false));
   ASSERT_TRUE(h.run_until_ok(30));
 }
@@ -221,13 +224,19 @@ TEST(CspFaults, EmcyDriveFaultHoldsResetsAndRecoversWhenCleared) {
   EXPECT_EQ(h.states[1].health, JointHealth::ok);
   expect_all_holding(h);
   const double held1 = h.sim_rad(1);
+  int reset_edges = 0;  // fault reset is the rising edge of controlword bit 7 (CiA 402 transition 15)
   for (int i = 0; i < 10; ++i) {
     EXPECT_EQ(h.step(), Result::error);
     expect_all_holding(h);  // the commands still ask for +0.02 rad
     EXPECT_EQ(h.states[0].health, JointHealth::drive_fault);
     EXPECT_NEAR(h.sim_rad(1), held1, 1e-4) << "no joint moves while one is in fault";
+    ASSERT_TRUE(h.wire_controlword[0].has_value() && h.wire_controlword_before[0].has_value());
+    if ((*h.wire_controlword[0] & co::cw::kFaultReset) != 0u && (*h.wire_controlword_before[0] & co::cw::kFaultReset) == 0u) {
+      ++reset_edges;
+    }
   }
-  EXPECT_GE(h.master->counters().fault_resets_sent, 2u) << "transition 15 is attempted";
+  EXPECT_GE(reset_edges, 2) << "transition 15 is attempted, on the wire, more than once";
+  EXPECT_GE(h.master->counters().fault_resets_sent, 2u);
   EXPECT_EQ(h.sim->node(0).state, co::Cia402State::fault) << "a reset does not clear a present fault";
   h.sim->apply(fault(10, FaultKind::drive_fault, false));
   h.command_measured();
@@ -245,7 +254,10 @@ TEST(CspFaults, StatuswordNotOperationEnabledHoldsAndRecovers) {
   ASSERT_EQ(h.step(), Result::retry);
   EXPECT_EQ(h.states[1].health, JointHealth::not_enabled);
   expect_all_holding(h);
-  EXPECT_EQ(h.master->diagnostics(1).last_controlword, co::cw::kEnableOperationCmd) << "transition 4 requested";
+  // Enable operation is transition 4 from switched on. The same word keeps an enabled drive
+  // enabled, so this checks that the master neither shuts the drive down nor disables it.
+  ASSERT_TRUE(h.wire_controlword[1].has_value());
+  EXPECT_EQ(*h.wire_controlword[1], co::cw::kEnableOperationCmd) << "on the wire";
   h.sim->apply(fault(11, FaultKind::wrong_statusword, false));
   ASSERT_TRUE(h.run_until_ok(10));
 }
@@ -465,7 +477,8 @@ TEST(CspSafety, TargetJumpsAreLimitedPerCycle) {
   std::int32_t want = 0;
   ASSERT_EQ(co::radians_to_counts(h.options.joints[0].scaling, h.commands[0].position_rad, &want), co::UnitStatus::ok);
   ASSERT_EQ(h.step(), Result::ok);
-  EXPECT_EQ(h.master->diagnostics(0).last_target, want);
+  ASSERT_TRUE(h.wire_target[0].has_value());
+  EXPECT_EQ(*h.wire_target[0], want) << "on the wire";
   EXPECT_EQ(h.master->counters().targets_step_limited, limited_before);
 
   // A jump of 1 rad on joints 0 (direction +1) and 1 (direction -1): ramps.
@@ -473,18 +486,21 @@ TEST(CspSafety, TargetJumpsAreLimitedPerCycle) {
   const double goal1 = h.states[1].position_rad - 1.0;
   h.commands[0].position_rad = goal0;
   h.commands[1].position_rad = goal1;
-  std::int32_t prev0 = h.master->diagnostics(0).last_target, prev1 = h.master->diagnostics(1).last_target;
+  // Checked on the wire: the targets of the RPDOs the master sent, cycle to cycle.
   int limited_cycles = 0;
+  ASSERT_EQ(h.gate.sent_dropped, 0u);
   for (int k = 0; k < 80; ++k) {
     ASSERT_EQ(h.step(), Result::ok);
-    const std::int32_t t0 = h.master->diagnostics(0).last_target, t1 = h.master->diagnostics(1).last_target;
-    EXPECT_LE(std::abs(t0 - prev0), max_counts) << "cycle " << k;
-    EXPECT_LE(std::abs(t1 - prev1), max_counts) << "cycle " << k;
-    if (std::abs(t0 - prev0) == max_counts) ++limited_cycles;
-    prev0 = t0;
-    prev1 = t1;
+    for (std::size_t j = 0; j < 2; ++j) ASSERT_EQ(h.wire_rpdos[j], 1) << "cycle " << k << " joint " << j;
+    const std::int32_t d0 = *h.wire_target[0] - *h.wire_target_before[0];
+    const std::int32_t d1 = *h.wire_target[1] - *h.wire_target_before[1];
+    EXPECT_LE(std::abs(d0), max_counts) << "cycle " << k;
+    EXPECT_LE(std::abs(d1), max_counts) << "cycle " << k;
+    if (std::abs(d0) == max_counts) ++limited_cycles;
   }
-  // 1 rad at 0.0201 rad per cycle: 50 limited cycles, then the goal itself.
+  ASSERT_EQ(h.gate.sent_dropped, 0u);
+  // 1 rad = 10,000 counts at 201 counts a cycle: 49 limited cycles (9,849 counts), then the
+  // remaining 151 counts to the goal itself.
   EXPECT_EQ(limited_cycles, 49);
   EXPECT_NEAR(h.states[0].position_rad, goal0, 1e-4);
   EXPECT_NEAR(h.states[1].position_rad, goal1, 1e-4);
@@ -505,6 +521,7 @@ TEST(CspSafety, AnRpdoThatCannotBeSentDoesNotMoveTheStepLimitBase) {
   h.commands[0].position_rad += 1.0;  // a jump: the master ramps it
   for (int k = 0; k < 3; ++k) ASSERT_EQ(h.step(), Result::ok);
   const std::int32_t received_before = h.sim->node(0).received_target;
+  ASSERT_EQ(received_before, *h.wire_target[0]) << "the drive has the last target sent";
   h.gate.block_id = co::rpdo_cob_id(1, h.options.joints[0].node_id);
   h.gate.block_sends = true;
   for (int k = 0; k < 5; ++k) EXPECT_EQ(h.step(), Result::ok) << "the drive still answers every SYNC";
@@ -512,7 +529,11 @@ TEST(CspSafety, AnRpdoThatCannotBeSentDoesNotMoveTheStepLimitBase) {
   EXPECT_GE(h.gate.blocked, 5u);
   h.gate.block_sends = false;
   ASSERT_EQ(h.step(), Result::ok);
-  EXPECT_LE(std::abs(h.sim->node(0).received_target - received_before), max_counts)
+  ASSERT_EQ(h.wire_rpdos[0], 1) << "an RPDO went out again";
+  // The ramp is 3 of about 50 steps along and the loop still asks for the whole jump, so the
+  // first RPDO after the blocked ones is exactly one full step from the last one that went out
+  // (not 0: nothing sent; not more: the blocked cycles' steps added up).
+  EXPECT_EQ(std::abs(h.sim->node(0).received_target - received_before), max_counts)
       << "the first RPDO after the blocked ones";
 }
 
