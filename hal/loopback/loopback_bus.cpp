@@ -48,6 +48,7 @@ Result LoopbackBus::on_configure(const BusConfig& config) {
   dt_s_ = static_cast<double>(config.cycle_period_us) * 1e-6;
   update_gain();
   cycles_ = 0;
+  writes_ = 0;
   for (std::size_t i = 0; i < kMaxJoints; ++i) {
     position_[i] = i < n_ ? config.initial_position_rad[i] : 0.0;
     target_[i] = position_[i];
@@ -80,6 +81,7 @@ Result LoopbackBus::on_read(std::uint64_t /*now_us*/, JointState* states) {
 }
 
 Result LoopbackBus::on_write(std::uint64_t /*now_us*/, const JointCommand* commands) {
+  ++writes_;
   // All or nothing: a refused command moves no joint.
   for (std::size_t i = 0; i < n_; ++i) {
     if (!(std::abs(commands[i].position_rad) <= kMaxPositionRad)) return Result::error;

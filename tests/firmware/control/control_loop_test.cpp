@@ -179,6 +179,7 @@ TEST(ControlLoop, ConvergesOnALoopbackBusWithinPositionAndVelocityLimits) {
   constexpr int kCycles = 400;
   int first_converged = -1;
   Q q_prev_cmd = start_q();
+  Q q_bus_prev = rig.actual();
   for (int k = 0; k < kCycles; ++k) {
     const Report& rep = rig.loop.cycle(at_us(k), target, scene);
     ASSERT_EQ(rep.bus, hal::Result::ok) << "cycle " << k;
@@ -187,8 +188,13 @@ TEST(ControlLoop, ConvergesOnALoopbackBusWithinPositionAndVelocityLimits) {
     // The loopback returns in cycle k what was written in cycle k-1: the loop wrote its command.
     EXPECT_EQ(rep.q_measured, q_prev_cmd) << "cycle " << k;
     ASSERT_TRUE(inside_limits(rep.q_command)) << "cycle " << k << ": " << rep.q_command.transpose();
-    ASSERT_TRUE(within_velocity_limits(rep.q_command, q_prev_cmd))
-        << "cycle " << k << ": " << (rep.q_command - q_prev_cmd).transpose();
+    // Ground truth: the bus's own joint positions, cycle to cycle, inside the limits and within
+    // v_max dt (the report's command is checked above; this is what the joints did).
+    const Q q_bus = rig.actual();
+    ASSERT_TRUE(inside_limits(q_bus)) << "cycle " << k << ": " << q_bus.transpose();
+    ASSERT_TRUE(within_velocity_limits(q_bus, q_bus_prev)) << "cycle " << k << ": " << (q_bus - q_bus_prev).transpose();
+    ASSERT_TRUE(within_velocity_limits(rep.q_command, rep.q_measured))
+        << "cycle " << k << ": " << (rep.q_command - rep.q_measured).transpose();
     EXPECT_EQ(rep.faulty_joint, -1);
     if (rep.status == cfik::Status::converged && first_converged < 0) first_converged = k;
     // Once there the target does not move, so the arm stays there.
@@ -196,18 +202,12 @@ TEST(ControlLoop, ConvergesOnALoopbackBusWithinPositionAndVelocityLimits) {
       EXPECT_EQ(rep.status, cfik::Status::converged) << "cycle " << k;
     }
     q_prev_cmd = rep.q_command;
+    q_bus_prev = q_bus;
   }
   ASSERT_GE(first_converged, 0) << "never converged in " << kCycles << " cycles";
-  // Not faster than physics allows: per cycle the flange moves at most sum_j v_max_j dt times
-  // the largest distance of the flange from any joint axis, which is at most the summed DH
-  // lengths |a| + |d| (1.266 m). The command of cycle k is reached after k+1 cycles.
-  double v_sum_rad_s = 0.0, reach_m = 0.0;
-  for (std::size_t j = 0; j < kDofU; ++j) {
-    v_sum_rad_s += Chain::kVMax[j];
-    reach_m += std::abs(iw::kDhA[j]) + std::abs(iw::kDhD[j]);
-  }
-  const double step_bound_m = v_sum_rad_s * kDt_s * reach_m;
-  EXPECT_GE(first_converged + 1, std::ceil(pos_err_m(X_BT, fk(start_q())) / step_bound_m));
+  // The bus really moved the arm (the loopback applies each command), so the joint checks above
+  // were checks of motion, not of an arm standing still.
+  EXPECT_GT((rig.actual() - start_q()).cwiseAbs().maxCoeff(), 0.1);
   RecordProperty("first_converged_cycle", first_converged);
 
   // Ground truth: the pose at the bus's true joint positions, by the independent FK (the target
@@ -332,7 +332,9 @@ TEST(ControlLoop, BusFaultHoldsTheLastCommandNamesTheJointAndResumesAfterClearin
   EXPECT_EQ(rig.loop.counters().cycles, static_cast<std::uint64_t>(k));
 }
 
-TEST(ControlLoop, BusFaultBeforeTheFirstCommandHoldsTheMeasuredPosition) {
+// Before any accepted command there is no position to hold: nothing is written (the drives keep
+// their own position), and the report shows the measured position as its command.
+TEST(ControlLoop, BusFaultBeforeTheFirstCommandWritesNothing) {
   Rig rig;
   ASSERT_NO_FATAL_FAILURE(rig.start(start_q()));
   ASSERT_EQ(rig.bus.inject_fault(0, hal::JointHealth::timeout), hal::Result::ok);
@@ -342,6 +344,9 @@ TEST(ControlLoop, BusFaultBeforeTheFirstCommandHoldsTheMeasuredPosition) {
   EXPECT_EQ(rep.status, cfik::Status::hold);
   EXPECT_EQ(rep.faulty_joint, 0);
   EXPECT_EQ(rep.q_command, start_q());
+  EXPECT_FALSE(rep.sent);
+  EXPECT_EQ(rig.bus.writes(), 0u) << "the bus was written to";
+  EXPECT_EQ(rig.actual(), start_q());
   EXPECT_EQ(rig.loop.counters().bus_errors, 1u);
   EXPECT_EQ(rig.loop.counters().holds, 1u);
 }
@@ -459,6 +464,8 @@ TEST(ControlLoop, InactiveBusIsNotCommandedButTheReportSaysWhatWouldHaveBeenSent
     EXPECT_FALSE(rep.sent);
     EXPECT_EQ(rig.actual(), start_q());
   }
+  // An inactive bus refuses write() before its backend, so a loop that tried would not show in
+  // the bus's write count but in write_errors (checked at the end).
   // Active again, and the first cycle is a fault: none of the commands above was sent, so there
   // is nothing to hold and nothing is written (the drives keep their own position).
   ASSERT_EQ(rig.bus.activate(), hal::Result::ok);
@@ -470,6 +477,7 @@ TEST(ControlLoop, InactiveBusIsNotCommandedButTheReportSaysWhatWouldHaveBeenSent
     EXPECT_FALSE(rep.sent);
     EXPECT_EQ(rep.q_command, start_q());  // the report shows the measured position
     EXPECT_EQ(rig.actual(), start_q()) << "cycle " << k;
+    EXPECT_EQ(rig.bus.writes(), 0u) << "cycle " << k << ": the bus was written to";
   }
   EXPECT_EQ(rig.loop.counters().write_errors, 0u);
 }

@@ -239,6 +239,7 @@ TEST_F(LoopbackTest, ReadAndWriteDoNotAllocate) {
   EXPECT_EQ(n, 0u);
   EXPECT_TRUE(test::counter_sees_allocations()) << "the count above proves nothing";
   EXPECT_EQ(bus.cycles(), 1000u);
+  EXPECT_EQ(bus.writes(), 1000u);
 }
 
 }  // namespace

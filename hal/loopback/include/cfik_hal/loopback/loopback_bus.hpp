@@ -51,6 +51,11 @@ class LoopbackBus final : public JointBus {
   /// Number of read() calls (simulation steps) since configure(). Real-time safe: yes.
   std::uint64_t cycles() const noexcept { return cycles_; }
 
+  /// Number of write() calls that reached the backend (a state or argument check refusing one
+  /// first does not count) since configure(), refused commands included: what a test checks
+  /// to prove that nothing was written. Real-time safe: yes.
+  std::uint64_t writes() const noexcept { return writes_; }
+
  protected:
   Result on_configure(const BusConfig& config) override;
   Result on_activate() override;
@@ -68,6 +73,7 @@ class LoopbackBus final : public JointBus {
   double tau_s_ = 0.0;
   double gain_ = 1.0;  // fraction of the remaining error removed per cycle
   std::uint64_t cycles_ = 0;
+  std::uint64_t writes_ = 0;
   double position_[kMaxJoints] = {};
   double target_[kMaxJoints] = {};
   double offset_[kMaxJoints] = {};
