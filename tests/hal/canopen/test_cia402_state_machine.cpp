@@ -213,6 +213,37 @@ std::vector<S> walk(S start, Cia402Goal goal, std::uint16_t prev, std::vector<in
   return visited;
 }
 
+// Where each goal ends, written here from CiA 402's state names rather than taken from
+// goal_reached (which the walk uses to stop): a quick stop ends in quick stop active, or in
+// switch on disabled where the drive was not operation enabled (transitions 7 and 10) or has
+// left quick stop active (12).
+bool ends_at_goal(S end, Cia402Goal goal) {
+  switch (goal) {
+    case Cia402Goal::operation_enabled:
+      return end == S::operation_enabled;
+    case Cia402Goal::switched_on:
+      return end == S::switched_on;
+    case Cia402Goal::ready_to_switch_on:
+      return end == S::ready_to_switch_on;
+    case Cia402Goal::switch_on_disabled:
+      return end == S::switch_on_disabled;
+    case Cia402Goal::quick_stop:
+      return end == S::quick_stop_active || end == S::switch_on_disabled;
+  }
+  return false;
+}
+
+TEST(GoalReached, AgreesWithTheStandardsStatesForEveryStateAndGoal) {
+  int reached = 0;
+  for (S state : kAllStates) {
+    for (Cia402Goal goal : kAllGoals) {
+      EXPECT_EQ(goal_reached(state, goal), ends_at_goal(state, goal)) << to_string(state);
+      reached += ends_at_goal(state, goal) ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(reached, 6) << "one state per goal, two for quick stop";
+}
+
 TEST(NextControlword, FromEveryStateEveryGoalIsReachedOrTheFaultIsKept) {
   for (S start : kAllStates) {
     for (Cia402Goal goal : kAllGoals) {
@@ -228,7 +259,7 @@ TEST(NextControlword, FromEveryStateEveryGoalIsReachedOrTheFaultIsKept) {
         } else if (faulted && low_goal) {
           EXPECT_EQ(end, S::fault) << "no automatic fault reset when going down";
         } else {
-          EXPECT_TRUE(goal_reached(end, goal)) << "from " << to_string(start) << " ended in " << to_string(end);
+          EXPECT_TRUE(ends_at_goal(end, goal)) << "from " << to_string(start) << " ended in " << to_string(end);
           EXPECT_LE(v.size(), 7u) << "at most 6 steps";
         }
       }
