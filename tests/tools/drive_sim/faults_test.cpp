@@ -178,6 +178,16 @@ struct Rig {
     for (std::uint16_t cw : {0x06, 0x06, 0x07, 0x0F, 0x0F}) cycle(cw);  // the first SYNC: transition 1
   }
   co::Cia402State state() const { return sim.node(0).state; }
+  /// The state the drive's TPDO in the last step reported (unknown without one): what a master
+  /// sees, as against state(), the simulator's own.
+  co::Cia402State wire_state() const {
+    co::Cia402State s = co::Cia402State::unknown;
+    for (const auto& f : got) {
+      co::CspFeedback fb;
+      if (co::decode_tpdo(f, 1, 3, &fb) == co::CodecStatus::ok) s = co::decode_statusword(fb.statusword);
+    }
+    return s;
+  }
 };
 
 bool in_fault(co::Cia402State s) {
@@ -203,12 +213,14 @@ TEST(DriveSimFaults, NmtResetKeepsAnActiveDriveFault) {
     r.nmt(co::NmtCommand::start);
     for (std::uint16_t cw : {0x00, 0x80, 0x00, 0x06, 0x07, 0x0F, 0x0F}) r.cycle(cw);
     EXPECT_TRUE(in_fault(r.state())) << "re-enabled with the fault present: " << co::to_string(r.state());
+    EXPECT_TRUE(in_fault(r.wire_state())) << "its TPDO says " << co::to_string(r.wire_state());
   }
   // Switched off: the next fault reset succeeds and the drive enables again.
   f.on = false;
   ASSERT_TRUE(r.sim.apply(f));
   for (std::uint16_t cw : {0x00, 0x80, 0x00, 0x06, 0x07, 0x0F, 0x0F}) r.cycle(cw);
   EXPECT_EQ(r.state(), co::Cia402State::operation_enabled);
+  EXPECT_EQ(r.wire_state(), co::Cia402State::operation_enabled) << "in its TPDO";
   // A reset without a fault boots clean.
   r.nmt(co::NmtCommand::reset_node);
   EXPECT_FALSE(in_fault(r.state()));
@@ -252,6 +264,25 @@ TEST(DriveSimFaults, GarbageIsBoundedPerSync) {
   e.arg = ds::kMaxGarbagePerSync;
   EXPECT_TRUE(r.sim.apply(e));
   EXPECT_EQ(r.sim.node(0).garbage_per_sync, 1000u);
+  // On the bus: per SYNC, the drive's one good TPDO and at most 1000 garbage frames. Draws that
+  // would address the drives (NMT, SYNC and RPDO ids: about a quarter of the random 11-bit ids,
+  // a quarter of the draws) are dropped, so about 94% go out; 800 is far below that.
+  r.enable();
+  for (int k = 0; k < 3; ++k) {
+    r.cycle(0x0F);
+    int tpdos = 0;
+    for (const auto& f : r.got) {
+      co::CspFeedback fb;
+      const co::CobId id = co::classify_cob_id(f.id);
+      if (id.kind == co::CobKind::tpdo && co::decode_tpdo(f, id.pdo, id.node, &fb) == co::CodecStatus::ok &&
+          co::decode_statusword(fb.statusword) == co::Cia402State::operation_enabled) {
+        ++tpdos;
+      }
+    }
+    EXPECT_EQ(tpdos, 1) << "SYNC " << k;
+    EXPECT_LE(r.got.size(), 1001u) << "SYNC " << k;
+    EXPECT_GT(r.got.size(), 801u) << "SYNC " << k << ": the garbage flows";
+  }
   e.kind = ds::FaultKind::drive_fault;
   e.arg = 0x12345;
   EXPECT_FALSE(r.sim.apply(e)) << "an EMCY code has 16 bits";
