@@ -1070,7 +1070,7 @@ TEST(ControlLoop, AvoidanceOffIgnoresTheSceneAvoidanceOnNeverOverlaps) {
     EXPECT_LT(min_clearance_m, 0.0) << "the obstacle is not in the path: the test proves nothing";
   }
 
-  {  // Avoidance on: never overlaps, and still makes progress toward the target.
+  {  // Avoidance on: never overlaps, and still reaches the target.
     Rig rig(loop_config(true));
     const Trajectory tr = run_to(rig, q_start, target, scene, kCycles);
     double min_clearance_m = std::numeric_limits<double>::infinity();
@@ -1081,9 +1081,12 @@ TEST(ControlLoop, AvoidanceOffIgnoresTheSceneAvoidanceOnNeverOverlaps) {
       ASSERT_TRUE(inside_limits(tr.q_actual[k]));
     }
     for (const cfik::Status s : tr.status) ASSERT_NE(s, cfik::Status::invalid_input);
-    // Not by standing still: the tool moved a good part of the way to the obstacle.
+    // Not by standing still: the arm gets around the obstacle to the target (the tool sphere
+    // ends where the free path's does; measured 2026-12-24: within 1e-4 m, 0.76 m from its start,
+    // with 0.3 mm of least clearance on the way).
     const V3 p_BT_last = centres_of(tr.q_actual.back()).col(kTool);
-    EXPECT_GT((p_BT_last - p_BT_start).norm(), 0.02);
+    ASSERT_GT((p_BT_end - p_BT_start).norm(), 0.5);
+    EXPECT_LT((p_BT_last - p_BT_end).norm(), 0.01) << "the arm stopped short of the target";
     RecordProperty("min_clearance_um", static_cast<int>(min_clearance_m * 1e6));
   }
 }
