@@ -1,11 +1,13 @@
 // The paper's three scenarios on the loopback HAL at reduced duration: with CFIK, no collision,
-// no limit violation and a bounded tracking error; with CFIK off, each of A, B and C does collide
+// no limit violation and tracking (a bounded worst error, a small median, the path's end
+// reached); with CFIK off, each of A, B and C does collide
 // (so each scenario really tests avoidance).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "cfik_cell/arm_registry.hpp"
 
@@ -21,11 +23,26 @@ cfik::cell::Scenario load(const std::string& name) {
   return s.value_or(cfik::cell::Scenario{});
 }
 
+// Tracking, per arm: the worst error below max_ee_error_m, the median below 0.1 m and the last
+// cycle's below 1 cm (the arm reached the end of its path). An arm that stood still would miss
+// the last two: its median error against its own path is 0.19 to 0.37 m in these runs, while
+// the CFIK arms measured a median of at most 0.049 m and a last error under 1e-4 m (2026-12-24,
+// 50 Hz); the worst error alone (0.19 to 0.36 m) would not tell the two apart.
 void expect_safe(const cfik::cell::RunResult& r, double max_ee_error_m) {
   EXPECT_EQ(r.collisions, 0) << "min clearance " << r.min_clearance_m;
   EXPECT_EQ(r.limit_violations, 0);
   EXPECT_LT(r.max_ee_error_m, max_ee_error_m);
   for (const auto& p : r.pairs) EXPECT_GE(p.min_clearance_m, 0.0) << p.name << " at t = " << p.t_min_s;
+  ASSERT_EQ(r.arm_traces.size(), r.arm_names.size());
+  for (std::size_t a = 0; a < r.arm_traces.size(); ++a) {
+    const auto& trace = r.arm_traces[a];
+    ASSERT_FALSE(trace.empty()) << r.arm_names[a];
+    std::vector<double> e;
+    for (const auto& row : trace) e.push_back(row.ee_error_m);
+    std::nth_element(e.begin(), e.begin() + static_cast<std::ptrdiff_t>(e.size() / 2), e.end());
+    EXPECT_LT(e[e.size() / 2], 0.1) << r.arm_names[a] << ": median end-effector error";
+    EXPECT_LT(trace.back().ee_error_m, 0.01) << r.arm_names[a] << ": did not reach the end of its path";
+  }
 }
 
 }  // namespace
