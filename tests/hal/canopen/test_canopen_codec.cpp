@@ -290,29 +290,46 @@ TEST(Decoders, ArbitraryFramesGiveStatusesNeverCrashes) {
         ++frames;
         const CobId cob = classify_cob_id(id);
         CanFrame re;
-        NmtMessage nmt;
+        // Each output starts at a sentinel: a frame a decoder refuses must leave it as it was.
+        NmtMessage nmt{NmtCommand::reset_node, 99};
         if (decode_nmt(f, &nmt) == CS::ok) {
           ++oks;
           ASSERT_EQ(encode_nmt(nmt.command, nmt.node, &re), CS::ok);
           ASSERT_TRUE(same_payload(re, f));
+        } else {
+          ASSERT_EQ(nmt.command, NmtCommand::reset_node);
+          ASSERT_EQ(nmt.node, 99);
         }
-        SyncMessage sync;
+        SyncMessage sync{true, 201};
         if (decode_sync(f, &sync) == CS::ok) {
           ++oks;
           ASSERT_EQ(sync.has_counter ? encode_sync(sync.counter, &re) : encode_sync(&re), CS::ok);
           ASSERT_TRUE(same_payload(re, f));
+        } else {
+          ASSERT_TRUE(sync.has_counter);
+          ASSERT_EQ(sync.counter, 201);
         }
-        Heartbeat hb;
+        Heartbeat hb{99, NmtState::stopped};
         if (decode_heartbeat(f, &hb) == CS::ok) {
           ++oks;
           ASSERT_EQ(encode_heartbeat(hb.node, hb.state, &re), CS::ok);
           ASSERT_TRUE(same_payload(re, f));
+        } else {
+          ASSERT_EQ(hb.node, 99);
+          ASSERT_EQ(hb.state, NmtState::stopped);
         }
         Emcy em;
+        em.node = 99;
+        em.error_code = 0xBEEF;
+        em.error_register = 0x5A;
         if (decode_emcy(f, &em) == CS::ok) {
           ++oks;
           ASSERT_EQ(encode_emcy(em, &re), CS::ok);
           ASSERT_TRUE(same_payload(re, f));
+        } else {
+          ASSERT_EQ(em.node, 99);
+          ASSERT_EQ(em.error_code, 0xBEEF);
+          ASSERT_EQ(em.error_register, 0x5A);
         }
         const std::uint8_t node = cob.node == 0 ? std::uint8_t{1} : cob.node;
         for (std::uint8_t pdo = 1; pdo <= 4; ++pdo) {
