@@ -95,7 +95,12 @@ void check_named_points() {
       Vec3 p;
       Chain::point(f, i, p);
       Eigen::Matrix<double, 3, Chain::kDof> J, J_fd;
+      cfik::test::poison(J);
       Chain::point_jacobian(f, Chain::point_link(i), p, J);
+      ASSERT_TRUE(J.allFinite()) << Chain::kName << " point " << i << ": an entry was not written";
+      for (int j = Chain::point_link(i); j < Chain::kDof; ++j) {
+        EXPECT_TRUE((J.col(j).array() == 0.0).all()) << Chain::kName << " point " << i << ": column " << j << " must be exactly 0";
+      }
       for (int j = 0; j < Chain::kDof; ++j) {
         auto qp = q, qm = q;
         qp[j] += cfik::test::kFdStep;
@@ -151,7 +156,9 @@ void check_sphere_set() {
       }
       // The same Jacobian through the generic point_jacobian.
       Eigen::Matrix<double, 3, Chain::kDof> J_point;
+      cfik::test::poison(J_point);
       Chain::point_jacobian(f, Set::kLink[s], Vec3(p_BS.col(static_cast<int>(s))), J_point);
+      ASSERT_TRUE(J_point.allFinite()) << what << ": point_jacobian left an entry unwritten";
       EXPECT_LE((J_point - J_BS[s]).cwiseAbs().maxCoeff(), 1e-15) << what;
     }
     if (::testing::Test::HasFailure()) return;

@@ -181,11 +181,21 @@ TYPED_TEST(Invalid, ConfigurationOutsideTheLimitsOrNotFinite) {
   const S ulp0 = std::nextafter(static_cast<S>(std::abs(mid0)), kInf) - static_cast<S>(std::abs(mid0));
   f.expect_invalid(f.target, q, static_cast<const RawScene<S>*>(nullptr), S(0.01), expected, true, 0,
                    static_cast<double>(ulp0));
-  // Within the tolerance (1e-9 rad, or 2 ulps in float) the configuration is accepted (clamped).
+  // Within the tolerance (limit_tolerance: 1e-9 rad, or 2 ulps in float) beyond a limit the
+  // configuration is accepted, by both entry points, and what they return is inside the limits.
   q = f.q;
-  q[3] = static_cast<S>(Chain::kQMin[3]);
+  {
+    const double lo = Chain::kQMin[3], band = cfik::solver_detail::limit_tolerance<S>(lo);
+    S v = static_cast<S>(lo - 0.9 * band);
+    while (std::abs(static_cast<double>(v) - lo) > band) v = std::nextafter(v, static_cast<S>(lo));
+    q[3] = v;
+    ASSERT_LT(static_cast<double>(q[3]), lo) << "not beyond the limit: the case tests nothing";
+  }
   typename Fixture<TypeParam>::Q out;
   EXPECT_NE(f.solver.track(f.target, q, S(0.01), out).status, cfik::Status::invalid_input);
+  EXPECT_TRUE(inside_limits(out, Chain::kQMin, Chain::kQMax)) << "track";
+  EXPECT_NE(f.solver.solve(f.target, q, out).status, cfik::Status::invalid_input);
+  EXPECT_TRUE(inside_limits(out, Chain::kQMin, Chain::kQMax)) << "solve";
 }
 
 TYPED_TEST(Invalid, BadControlPeriod) {

@@ -100,17 +100,18 @@ void run_section52_into(cfik::SolverParams<typename Arm::S> p, int& steps_out) {
     const auto scene = one_sphere_scene<S>(p_A, v_A, r_A);
     typename Sv::JointVector q_cmd;
     const auto r = solver.track(target, q, scene, static_cast<S>(dt), prev, q_cmd);
-    // No predicted collision at any step: the command is collision-free.
+    // No predicted collision at any step (the solver's statuses) ...
     ASSERT_TRUE(r.status == cfik::Status::converged || r.status == cfik::Status::off_target)
         << "step " << steps << " " << cfik::to_string(r.status);
+    // ... and by brute force with the independent FK: the step's closest approach over the whole
+    // window tau (expect_step_over_tau: the worst gap >= -|v_A| dt), and no contact at its end.
+    const double psi_hold = hold_psi<Arm>(q, scene, dt, static_cast<double>(p.margin_m));
+    expect_step_over_tau<Arm>(r.status, q, q_cmd, dt, p_A, v_A, r_A, static_cast<double>(p.tau_s),
+                              static_cast<double>(p.margin_m), psi_hold);
     p_A += v_A * dt;
-    Eigen::Matrix<double, 7, 1> qd = q_cmd.template cast<double>();
-    typename Chain::template Frames<double> f;
-    Chain::link_frames(qd, f);
-    Eigen::Matrix<double, 3, Spheres::kSpheres> c;
-    Spheres::centres(f, c);
+    const auto c = independent_centres<Arm>(q_cmd);
     for (int k = 0; k < Spheres::kSpheres; ++k) {
-      ASSERT_GT((c.col(k) - p_A).norm(), Spheres::kRadius[std::size_t(k)] + r_A);
+      ASSERT_GT((c.col(k) - p_A).norm(), Spheres::kRadius[std::size_t(k)] + r_A) << "step " << steps << " sphere " << k;
     }
     prev.q_now = q;
     prev.q_cmd = q_cmd;
@@ -125,7 +126,7 @@ void run_section52_into(cfik::SolverParams<typename Arm::S> p, int& steps_out) {
   for (std::size_t k = 1; k < V.size(); ++k) {
     EXPECT_LE(V[k], V[k - 1] + slack) << "step " << k;
   }
-  EXPECT_LE(V.back(), 2.5 * tol<S>() * tol<S>() * 2);  // every error <= tol (5 squared errors / 2)
+  EXPECT_LE(V.back(), 2.5 * tol<S>() * tol<S>());  // every error <= tol: V <= 5 tol^2 / 2
   EXPECT_GT(V.front(), 0.1);
   std::printf("Section 5.2 (%s, warm start %d, beta %.2f, %d + %d iterations): V %.3g -> %.3g in %d steps of %.0f ms\n",
               sizeof(S) == 8 ? "double" : "float", static_cast<int>(p.track_warm_start),

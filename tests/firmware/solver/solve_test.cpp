@@ -152,6 +152,12 @@ TYPED_TEST(Solve, SecondaryPointTasksInTheNullSpace) {
       Chain::link_frames(q, f);
       Chain::point(f, 1, p_elbow);
       EXPECT_NEAR(static_cast<double>(p_elbow.x()), static_cast<double>(target.tasks[0].target_m), 2 * tol<S>());
+      // The primary task still holds (the point task lives in its null space): the end-effector
+      // position by the independent DH product, per axis within the tolerance (1.5x in float for
+      // the FK's rounding).
+      const Eigen::Vector3d p_E = independent_fk<Arm>(q).template topRightCorner<3, 1>();
+      const Eigen::Vector3d p_T = target.X_BT.p.template cast<double>();
+      EXPECT_LE((p_E - p_T).cwiseAbs().maxCoeff(), (sizeof(S) == 8 ? 1.0 : 1.5) * tol<S>() + 1e-9) << "try " << t;
     }
   }
   EXPECT_GE(ok, 38);
@@ -202,6 +208,7 @@ TEST(Table1Wrap, SolveUsesTheWrapAndTrackDoesNot) {
   const auto rt = solver.track(target, seed, dt, q_cmd);
   EXPECT_NE(rt.status, cfik::Status::invalid_input);
   for (int i = 0; i < 7; ++i) EXPECT_LE(std::abs(q_cmd[i] - seed[i]), Chain::kVMax[std::size_t(i)] * dt + 1e-12);
+  EXPECT_TRUE(inside_limits(q_cmd, Chain::kQMin, Chain::kQMax)) << q_cmd.transpose();
 }
 
 }  // namespace

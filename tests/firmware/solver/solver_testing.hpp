@@ -219,16 +219,33 @@ double hold_psi(const Q& q, const SceneT& scene, double dt, double margin) {
   return static_cast<double>(cfik::constraint_gradient<Chain, typename Arm::Spheres>(q, q, scene, cfg, g).psi_max);
 }
 
+/// Worst psi of the step q_now -> q_cmd (v_m = (p_m(q_cmd) - p_m(q_now)) / dt), every pair, in
+/// double: computed here at the returned command, not taken from the solver's report.
+template <class Arm, class Q, class SceneT>
+double step_psi(const Q& q_now, const Q& q_cmd, const SceneT& scene, double dt, double margin) {
+  using Chain = typename Arm::Chain;
+  using S = typename Arm::S;
+  cfik::ConstraintConfig<S> cfg;
+  cfg.dt_s = static_cast<S>(dt);
+  cfg.margin_m = static_cast<S>(margin);
+  Eigen::Matrix<S, Chain::kDof, 1> g;
+  return static_cast<double>(cfik::constraint_gradient<Chain, typename Arm::Spheres>(q_cmd, q_now, scene, cfg, g).psi_max);
+}
+
 /// The status invariants of one track step against a single moving sphere of radius r_A that is
 /// at p_A_next at the end of the step: converged / off_target leave no overlap there (c_cmd: the
-/// sphere centres at q_cmd, centres_of), evading lowers the worst psi below holding's (psi_hold,
-/// hold_psi at q_now), hold returns q_now; any other status fails. Fatal failures return from
-/// here only: call it under ASSERT_NO_FATAL_FAILURE.
+/// sphere centres at q_cmd, centres_of), evading lowers the worst psi below holding's (psi_cmd:
+/// step_psi at the returned command; psi_hold: hold_psi at q_now; the report's max_psi must be
+/// the psi of the command it came with), hold returns q_now; any other status fails. In float
+/// the two psi are computed by different code (the solver's evaluation, constraint_gradient
+/// here) and may differ by rounding, so the drop is required up to 1e-5 m/s there and strictly
+/// in double. Fatal failures return from here only: call it under ASSERT_NO_FATAL_FAILURE.
 template <class Arm, class Q>
 void expect_single_sphere_step(const cfik::SolveResult<typename Arm::S>& r, const Q& q_now, const Q& q_cmd,
                                const Eigen::Matrix<double, 3, Arm::Spheres::kSpheres>& c_cmd,
-                               const Eigen::Vector3d& p_A_next, double r_A, double psi_hold) {
+                               const Eigen::Vector3d& p_A_next, double r_A, double psi_hold, double psi_cmd) {
   using Spheres = typename Arm::Spheres;
+  const double tol = sizeof(typename Arm::S) == 8 ? 1e-9 : 1e-5;
   switch (r.status) {
     case cfik::Status::converged:
     case cfik::Status::off_target:
@@ -238,7 +255,12 @@ void expect_single_sphere_step(const cfik::SolveResult<typename Arm::S>& r, cons
       break;
     case cfik::Status::evading:
       EXPECT_GT(psi_hold, 0.0);
-      EXPECT_LT(static_cast<double>(r.max_psi), psi_hold + 1e-5);
+      EXPECT_NEAR(static_cast<double>(r.max_psi), psi_cmd, tol) << "the report's psi is not the command's";
+      if (sizeof(typename Arm::S) == 8) {
+        EXPECT_LT(psi_cmd, psi_hold) << "evading does not lower the worst psi";
+      } else {
+        EXPECT_LT(psi_cmd, psi_hold + tol) << "evading does not lower the worst psi";
+      }
       break;
     case cfik::Status::hold:
       EXPECT_EQ(q_cmd, q_now);
@@ -285,11 +307,12 @@ double worst_gap_over_tau(const Q& q_now, const Q& q_cmd, double dt_s, const Eig
 /// off_target step's worst gap is >= 0 up to |v_A| dt + fp: the solver's VO starts from the
 /// centres at q_cmd against the obstacle where it is at the call (and the step itself is
 /// checked swept over [0, dt]), while this motion model has the obstacle dt further on by then,
-/// and the gap is 1-Lipschitz in that shift. fp: float FK and psi rounding. Fatal failures
-/// return from here only.
+/// and the gap is 1-Lipschitz in that shift. fp: float FK and psi rounding. Returns 1 when it
+/// checked an evading step (b), else 0, so that a caller can require that (b) ran. Fatal
+/// failures return from here only.
 template <class Arm, class Q>
-void expect_step_over_tau(cfik::Status status, const Q& q_now, const Q& q_cmd, double dt_s, const Eigen::Vector3d& p_A,
-                          const Eigen::Vector3d& v_A, double r_A, double tau_s, double margin_m, double psi_hold) {
+int expect_step_over_tau(cfik::Status status, const Q& q_now, const Q& q_cmd, double dt_s, const Eigen::Vector3d& p_A,
+                         const Eigen::Vector3d& v_A, double r_A, double tau_s, double margin_m, double psi_hold) {
   using S = typename Arm::S;
   const double fp = sizeof(S) == 8 ? 1e-9 : 2e-5;
   const double evade_tol_m = sizeof(S) == 8 ? 1e-9 : 1e-5;
@@ -318,15 +341,15 @@ void expect_step_over_tau(cfik::Status status, const Q& q_now, const Q& q_cmd, d
         const double R = Arm::Spheres::kRadius[std::size_t(k)] + r_A;
         const double step = gap_over_tau(c_now.col(k), c_cmd.col(k), dt_s, p_A, v_A, dt_s, R);
         const double hold = gap_over_tau(c_now.col(k), c_now.col(k), dt_s, p_A, v_A, dt_s, R);
-        if (step <= 0) {
-          EXPECT_GE(step, hold - evade_tol_m) << "sphere " << k << ": evading touches deeper than holding";
-        }
+        // No contact where holding has none, and none deeper where it has.
+        EXPECT_GE(step, std::min(hold, 0.0) - evade_tol_m) << "sphere " << k << ": evading touches deeper than holding";
       }
-      break;
+      return 1;
     }
     default:
       break;
   }
+  return 0;
 }
 
 /// A scene of one sphere obstacle at p_B moving at v_B (m, m/s) with radius r_m.

@@ -179,6 +179,7 @@ TYPED_TEST(WarmStart, ObstacleDrivingAtTheArmStaysSafe) {
   cfik::Rng rng(12);
   const double dt = 0.01, r_A = 0.08, speed = 0.3;
   int differs = 0, predicted = 0;  // predicted: steps where holding comes within the margin over tau
+  int evading = 0;
   for (int run = 0; run < 6; ++run) {
     Q q = random_q<Arm>(rng, 0.2);
     const auto target = target_of<Arm>(random_q<Arm>(rng, 0.2));  // moving: the warm start applies
@@ -198,12 +199,13 @@ TYPED_TEST(WarmStart, ObstacleDrivingAtTheArmStaysSafe) {
       expect_step_ok<Q, Chain>(q, q_cmd, dt);
       const Eigen::Vector3d p_A_next = p_A + v_A * dt;
       const double psi_hold = hold_psi<Arm>(q, scene, dt, static_cast<double>(p.margin_m));
+      const double psi_cmd = step_psi<Arm>(q, q_cmd, scene, dt, static_cast<double>(p.margin_m));
       ASSERT_NO_FATAL_FAILURE(
-          expect_single_sphere_step<Arm>(r, q, q_cmd, centres_of<Arm>(q_cmd), p_A_next, r_A, psi_hold))
+          expect_single_sphere_step<Arm>(r, q, q_cmd, centres_of<Arm>(q_cmd), p_A_next, r_A, psi_hold, psi_cmd))
           << "run " << run << " step " << step;
       // The same step judged without psi: the exact closest approach over tau (independent FK).
-      expect_step_over_tau<Arm>(r.status, q, q_cmd, dt, p_A, v_A, r_A, static_cast<double>(p.tau_s),
-                                static_cast<double>(p.margin_m), psi_hold);
+      evading += expect_step_over_tau<Arm>(r.status, q, q_cmd, dt, p_A, v_A, r_A, static_cast<double>(p.tau_s),
+                                           static_cast<double>(p.margin_m), psi_hold);
       predicted += worst_gap_over_tau<Arm>(q, q, dt, p_A, v_A, r_A, static_cast<double>(p.tau_s),
                                            static_cast<double>(p.margin_m)) < 0;
       prev.q_now = q;
@@ -215,6 +217,7 @@ TYPED_TEST(WarmStart, ObstacleDrivingAtTheArmStaysSafe) {
   }
   EXPECT_GT(differs, 0) << "the warm start never changed a call: the checks saw only cold calls";
   EXPECT_GT(predicted, 0) << "no step where holding collides: the evading checks saw nothing";
+  EXPECT_GT(evading, 0) << "no evading step: its checks saw nothing";  // 15 to 175 (2026-12-24)
 }
 
 TYPED_TEST(WarmStart, BadParametersAreInvalidInput) {
