@@ -207,18 +207,6 @@ void expect_step_ok(const Q& q_now, const Q& q_cmd, double dt) {
   }
 }
 
-/// Worst psi of the arm at q when it holds (v_m = 0), every pair, in double.
-template <class Arm, class Q, class SceneT>
-double hold_psi(const Q& q, const SceneT& scene, double dt, double margin) {
-  using Chain = typename Arm::Chain;
-  using S = typename Arm::S;
-  cfik::ConstraintConfig<S> cfg;
-  cfg.dt_s = static_cast<S>(dt);
-  cfg.margin_m = static_cast<S>(margin);
-  Eigen::Matrix<S, Chain::kDof, 1> g;
-  return static_cast<double>(cfik::constraint_gradient<Chain, typename Arm::Spheres>(q, q, scene, cfg, g).psi_max);
-}
-
 /// Worst psi of the step q_now -> q_cmd (v_m = (p_m(q_cmd) - p_m(q_now)) / dt), every pair, in
 /// double: computed here at the returned command, not taken from the solver's report.
 template <class Arm, class Q, class SceneT>
@@ -230,6 +218,12 @@ double step_psi(const Q& q_now, const Q& q_cmd, const SceneT& scene, double dt, 
   cfg.margin_m = static_cast<S>(margin);
   Eigen::Matrix<S, Chain::kDof, 1> g;
   return static_cast<double>(cfik::constraint_gradient<Chain, typename Arm::Spheres>(q_cmd, q_now, scene, cfg, g).psi_max);
+}
+
+/// Worst psi of the arm at q when it holds (v_m = 0), every pair, in double.
+template <class Arm, class Q, class SceneT>
+double hold_psi(const Q& q, const SceneT& scene, double dt, double margin) {
+  return step_psi<Arm>(q, q, scene, dt, margin);
 }
 
 /// The status invariants of one track step against a single moving sphere of radius r_A that is
