@@ -124,13 +124,13 @@ TYPED_TEST(Property, RandomScenes) {
       // 1-Lipschitz in the relative path length, so a sampled minimum is at most
       // |relative displacement| / (2 N) above the true one.
       ++evading_checked;
-      const auto cs = centres_of<Arm>(q_now);
-      const auto ce = centres_of<Arm>(q_cmd);
+      const auto cs = independent_centres<Arm>(q_now);
+      const auto ce = independent_centres<Arm>(q_cmd);
       const int N = 400;
       const double dtd = static_cast<double>(dt);
       // The solver compares gaps in S with a tolerance of 64 epsilon (7.6e-6 m in float) on top
       // of float FK rounding (about 1e-6 m): "no worse" holds to that resolution.
-      const double fp = sizeof(S) == 8 ? 1e-9 : 1e-5;
+      const double fp = (sizeof(S) == 8 ? 1e-9 : 1e-5) + 2 * kFkAgree_m;  // the centres: independent FK
       for (int m = 0; m < M; ++m) {
         const double r_m = Spheres::kRadius[std::size_t(m)];
         for (int i = 0; i < scene.sphere_count(); ++i) {
@@ -168,10 +168,10 @@ TYPED_TEST(Property, RandomScenes) {
     // exact up to |segment| 0.618^kGolden (1-Lipschitz distance), since the signed distance to
     // a convex shape is convex along a line.
     const double dtd = static_cast<double>(dt);
-    const double tol = sizeof(S) == 8 ? 1e-9 : 2e-6;
+    const double tol = (sizeof(S) == 8 ? 1e-9 : 2e-6) + kFkAgree_m;  // the centres: independent FK
     constexpr int kGolden = 60;
-    const auto cs = centres_of<Arm>(q_now);
-    const auto ce = centres_of<Arm>(q_cmd);
+    const auto cs = independent_centres<Arm>(q_now);
+    const auto ce = independent_centres<Arm>(q_cmd);
     auto segment_min = [&](auto&& f) {  // min of a convex f on [0, 1]
       const double g = 0.5 * (std::sqrt(5.0) - 1.0);
       double lo = 0.0, hi = 1.0, x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), f1 = f(x1), f2 = f(x2);

@@ -207,6 +207,11 @@ void expect_step_ok(const Q& q_now, const Q& q_cmd, double dt) {
   }
 }
 
+/// How far independent_centres may lie from the generated centres (centres_of) that the solver
+/// uses: the generated code's constants are rounded (measured up to 5e-9 m, 2026-12-24). The
+/// brute-force checks take the independent centres and add this to their tolerance.
+inline constexpr double kFkAgree_m = 1e-8;
+
 /// Worst psi of the step q_now -> q_cmd (v_m = (p_m(q_cmd) - p_m(q_now)) / dt), every pair, in
 /// double: computed here at the returned command, not taken from the solver's report.
 template <class Arm, class Q, class SceneT>
@@ -228,7 +233,7 @@ double hold_psi(const Q& q, const SceneT& scene, double dt, double margin) {
 
 /// The status invariants of one track step against a single moving sphere of radius r_A that is
 /// at p_A_next at the end of the step: converged / off_target leave no overlap there (c_cmd: the
-/// sphere centres at q_cmd, centres_of), evading lowers the worst psi below holding's (psi_cmd:
+/// sphere centres at q_cmd, independent_centres, up to kFkAgree_m), evading lowers the worst psi below holding's (psi_cmd:
 /// step_psi at the returned command; psi_hold: hold_psi at q_now; the report's max_psi must be
 /// the psi of the command it came with), hold returns q_now; any other status fails. In float
 /// the two psi are computed by different code (the solver's evaluation, constraint_gradient
@@ -244,7 +249,7 @@ void expect_single_sphere_step(const cfik::SolveResult<typename Arm::S>& r, cons
     case cfik::Status::converged:
     case cfik::Status::off_target:
       for (int k = 0; k < Spheres::kSpheres; ++k) {
-        ASSERT_GT((c_cmd.col(k) - p_A_next).norm(), Spheres::kRadius[std::size_t(k)] + r_A) << "sphere " << k;
+        ASSERT_GT((c_cmd.col(k) - p_A_next).norm(), Spheres::kRadius[std::size_t(k)] + r_A - kFkAgree_m) << "sphere " << k;
       }
       break;
     case cfik::Status::evading:

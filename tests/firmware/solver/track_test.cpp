@@ -299,7 +299,7 @@ TYPED_TEST(Track, ObstacleDrivingStraightAtTheArm) {
         if (r.status != cfik::Status::hold) ++first_predicted_ok;
       }
       const Eigen::Vector3d p_A_next = p_A + v_A * dt;
-      const auto c = centres_of<Arm>(q_cmd);
+      const auto c = independent_centres<Arm>(q_cmd);
       const double psi_cmd = step_psi<Arm>(q, q_cmd, scene, dt, 0.05);
       ASSERT_NO_FATAL_FAILURE(expect_single_sphere_step<Arm>(r, q, q_cmd, c, p_A_next, r_A, psi_hold, psi_cmd)) << "step " << step;
       // The same step judged without psi: the exact closest approach over tau.
@@ -379,11 +379,11 @@ TYPED_TEST(Track, EvadesFromInsideTheMarginOfAStaticSphere) {
       evading += r.status == cfik::Status::evading ? 1 : 0;
       // Never into the static sphere itself: brute force over the straight segment of every
       // robot sphere (the solver's motion model).
-      const auto ca = centres_of<Arm>(q), cb = centres_of<Arm>(q_cmd);
+      const auto ca = independent_centres<Arm>(q), cb = independent_centres<Arm>(q_cmd);
       for (int k = 0; k < Spheres::kSpheres; ++k) {
         for (int j = 0; j <= 50; ++j) {
           const Eigen::Vector3d pk = ca.col(k) + (cb.col(k) - ca.col(k)) * (j / 50.0);
-          ASSERT_GT((pk - p_S).norm(), Spheres::kRadius[std::size_t(k)] + r_S - (sizeof(S) == 8 ? 1e-9 : 1e-5))
+          ASSERT_GT((pk - p_S).norm(), Spheres::kRadius[std::size_t(k)] + r_S - (sizeof(S) == 8 ? 1e-9 : 1e-5) - kFkAgree_m)
               << "run " << runs << " step " << step << " sphere " << k << " status " << cfik::to_string(r.status);
         }
       }
@@ -496,13 +496,13 @@ SlabRun run_toward_slab(const cfik::SolverParams<typename Arm::S>& p = {}, bool 
     expect_step_ok<typename Sv::JointVector, Chain>(q, q_cmd, 0.01);
     for (int k8 = 1; k8 <= 8; ++k8) {
       const typename Sv::JointVector q_s = q + (S(k8) / S(8)) * (q_cmd - q);
-      const auto c = centres_of<Arm>(q_s);
+      const auto c = independent_centres<Arm>(q_s);
       for (int k = 0; k < Spheres::kSpheres; ++k) {
-        EXPECT_GT(box_sd(c.col(k)), Spheres::kRadius[std::size_t(k)]) << "step " << step << " sphere " << k << " at " << k8 << "/8";
+        EXPECT_GT(box_sd(c.col(k)), Spheres::kRadius[std::size_t(k)] - kFkAgree_m) << "step " << step << " sphere " << k << " at " << k8 << "/8";
       }
     }
     q = q_cmd;
-    const auto c = centres_of<Arm>(q);
+    const auto c = independent_centres<Arm>(q);
     out.hand_gap_min_m = std::min(out.hand_gap_min_m, box_sd(c.col(kHand)) - Spheres::kRadius[kHand]);
   }
   std::printf("[ info     ] hand gap %.4g -> %.7g m; off_target %d, evading %d, hold %d; at most %d iterations a call\n",
@@ -606,16 +606,16 @@ TEST(TrackStatic, AnEvadingStepNeverPushesDeeperIntoABox) {
     const auto r = solver.track(target_of<IiwaD>(q), q, scene, 0.01, q_cmd);
     if (r.status != cfik::Status::evading) continue;
     ++evading;
-    const auto c1 = centres_of<IiwaD>(q_cmd);
+    const auto c0 = independent_centres<IiwaD>(q), c1 = independent_centres<IiwaD>(q_cmd);
     for (int k = 0; k < Spheres::kSpheres; ++k) {
       const double rk = Spheres::kRadius[std::size_t(k)];
-      const double g0 = box_gap(c.col(k), b, rk);
+      const double g0 = box_gap(c0.col(k), b, rk);
       if (g0 >= 0.0) continue;
       ++penetrating;
       // Anywhere along the step (the centres move on a line between the two evaluations).
       for (int i = 1; i <= 64; ++i) {
         const double s = i / 64.0;
-        EXPECT_GE(box_gap((1.0 - s) * c.col(k) + s * c1.col(k), b, rk), g0 - 1e-9)
+        EXPECT_GE(box_gap((1.0 - s) * c0.col(k) + s * c1.col(k), b, rk), g0 - 1e-9 - 2 * kFkAgree_m)
             << "trial " << trial << " sphere " << k << " at s = " << s;
       }
     }
@@ -706,9 +706,9 @@ TEST(TrackStatic, TheNeighbourRegionCountsTheMargin) {
     EXPECT_GE(r.pairs_in_region, 1) << "nr_factor " << nr;
     // Independent: the distance at the answer against the margin. Either the solver moved the
     // sphere out of the margin, or it did not call the answer converged.
-    const double gap = (centres_of<IiwaD>(q_out).col(6) - o.p_B).norm() - Spheres::kRadius[6] - o.radius_m;
+    const double gap = (independent_centres<IiwaD>(q_out).col(6) - o.p_B).norm() - Spheres::kRadius[6] - o.radius_m;
     if (r.status == cfik::Status::converged) {
-      EXPECT_GE(gap, p.margin_m - 1e-9) << "nr_factor " << nr;
+      EXPECT_GE(gap, p.margin_m - 1e-9 - kFkAgree_m) << "nr_factor " << nr;
     } else {
       EXPECT_EQ(r.status, cfik::Status::off_target) << "nr_factor " << nr;
     }

@@ -201,7 +201,7 @@ TYPED_TEST(WarmStart, ObstacleDrivingAtTheArmStaysSafe) {
       const double psi_hold = hold_psi<Arm>(q, scene, dt, static_cast<double>(p.margin_m));
       const double psi_cmd = step_psi<Arm>(q, q_cmd, scene, dt, static_cast<double>(p.margin_m));
       ASSERT_NO_FATAL_FAILURE(
-          expect_single_sphere_step<Arm>(r, q, q_cmd, centres_of<Arm>(q_cmd), p_A_next, r_A, psi_hold, psi_cmd))
+          expect_single_sphere_step<Arm>(r, q, q_cmd, independent_centres<Arm>(q_cmd), p_A_next, r_A, psi_hold, psi_cmd))
           << "run " << run << " step " << step;
       // The same step judged without psi: the exact closest approach over tau (independent FK).
       evading += expect_step_over_tau<Arm>(r.status, q, q_cmd, dt, p_A, v_A, r_A, static_cast<double>(p.tau_s),
