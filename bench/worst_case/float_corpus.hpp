@@ -45,9 +45,9 @@ inline Pose<float> to_float(const Pose<double>& X) {
 /// The parameters rounded to float (SolverParams::cast), with the stall ratio kept finite (see
 /// the top of the file). Real-time safe: no.
 inline SolverParams<float> to_float(const SolverParams<double>& d) {
-  SolverParams<float> f = d.cast<float>();
-  f.stall_ratio = static_cast<float>(std::min(d.stall_ratio, 1e18));
-  return f;
+  SolverParams<double> clamped = d;  // before the cast: 1e150 is out of float's range
+  clamped.stall_ratio = std::min(d.stall_ratio, 1e18);
+  return clamped.cast<float>();
 }
 
 /// The target rounded to float. Real-time safe: no.

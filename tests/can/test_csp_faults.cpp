@@ -156,7 +156,7 @@ TEST(CspFaults, TpdoTimeoutReportsJointQuickStopsItAndRecovers) {
   EXPECT_EQ(h.states[1].health, JointHealth::timeout);
   EXPECT_EQ(h.states[1].fault_code, 0x8250);
   expect_all_holding(h);
-  ASSERT_TRUE(h.wire_controlword[1].has_value());
+  ASSERT_TRUE(h.wire_controlword[0].has_value() && h.wire_controlword[1].has_value());
   EXPECT_EQ(*h.wire_controlword[1], co::cw::kQuickStopCmd) << "transition 11, on the wire";
   EXPECT_EQ(*h.wire_controlword[0], co::cw::kEnableOperationCmd) << "the others are only held";
   EXPECT_GE(h.master->counters().quick_stops_sent, 1u);
@@ -477,7 +477,7 @@ TEST(CspSafety, TargetJumpsAreLimitedPerCycle) {
   std::int32_t want = 0;
   ASSERT_EQ(co::radians_to_counts(h.options.joints[0].scaling, h.commands[0].position_rad, &want), co::UnitStatus::ok);
   ASSERT_EQ(h.step(), Result::ok);
-  ASSERT_TRUE(h.wire_target[0].has_value());
+  ASSERT_TRUE(h.wire_target[0].has_value() && h.wire_target[1].has_value());
   EXPECT_EQ(*h.wire_target[0], want) << "on the wire";
   EXPECT_EQ(h.master->counters().targets_step_limited, limited_before);
 
@@ -576,7 +576,10 @@ TEST(CspSafety, TargetsLatchedBeforeAFailedSyncAreHeldNotReversed) {
   for (const auto& f : h.gate.sent) sync_out = sync_out || f.id == co::cob::kSync;
   ASSERT_TRUE(sync_out);
   EXPECT_EQ(h.wire_rpdos[0], 0);
-  for (std::size_t j = 1; j < h.n; ++j) EXPECT_EQ(*h.wire_target[j], new_counts[j]) << "joint " << j << ": the master's hold";
+  for (std::size_t j = 1; j < h.n; ++j) {
+    ASSERT_EQ(h.wire_rpdos[j], 1) << "joint " << j << ": an RPDO this cycle";
+    EXPECT_EQ(*h.wire_target[j], new_counts[j]) << "joint " << j << ": the master's hold";
+  }
   for (std::size_t j = 0; j < h.n; ++j) EXPECT_EQ(h.sim->node(j).demand_counts, new_counts[j]) << "joint " << j;
   // Back to normal: the first good read reports the new targets. ControlLoop takes its command
   // from that reading (a hold there is the reading itself); its last accepted command (the old

@@ -111,7 +111,7 @@ void run_section52_into(cfik::SolverParams<typename Arm::S> p, int& steps_out) {
     p_A += v_A * dt;
     const auto c = independent_centres<Arm>(q_cmd);
     for (int k = 0; k < Spheres::kSpheres; ++k) {
-      ASSERT_GT((c.col(k) - p_A).norm(), Spheres::kRadius[std::size_t(k)] + r_A) << "step " << steps << " sphere " << k;
+      ASSERT_GT((c.col(k) - p_A).norm(), Spheres::kRadius[std::size_t(k)] + r_A - kFkAgree_m) << "step " << steps << " sphere " << k;
     }
     prev.q_now = q;
     prev.q_cmd = q_cmd;
@@ -126,7 +126,10 @@ void run_section52_into(cfik::SolverParams<typename Arm::S> p, int& steps_out) {
   for (std::size_t k = 1; k < V.size(); ++k) {
     EXPECT_LE(V[k], V[k - 1] + slack) << "step " << k;
   }
-  EXPECT_LE(V.back(), 2.5 * tol<S>() * tol<S>());  // every error <= tol: V <= 5 tol^2 / 2
+  // Every error <= tol on the solver's FK, so <= tol + slack on the independent one V uses
+  // (kFkAgree_m; in float also the float FK's rounding, about 1e-7 m): V <= 5 (tol + slack)^2 / 2.
+  const double v_slack = sizeof(S) == 8 ? kFkAgree_m : 1e-6;
+  EXPECT_LE(V.back(), 2.5 * (tol<S>() + v_slack) * (tol<S>() + v_slack));
   EXPECT_GT(V.front(), 0.1);
   std::printf("Section 5.2 (%s, warm start %d, beta %.2f, %d + %d iterations): V %.3g -> %.3g in %d steps of %.0f ms\n",
               sizeof(S) == 8 ? "double" : "float", static_cast<int>(p.track_warm_start),

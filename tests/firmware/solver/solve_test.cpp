@@ -157,7 +157,7 @@ TYPED_TEST(Solve, SecondaryPointTasksInTheNullSpace) {
       // the FK's rounding).
       const Eigen::Vector3d p_E = independent_fk<Arm>(q).template topRightCorner<3, 1>();
       const Eigen::Vector3d p_T = target.X_BT.p.template cast<double>();
-      EXPECT_LE((p_E - p_T).cwiseAbs().maxCoeff(), (sizeof(S) == 8 ? 1.0 : 1.5) * tol<S>() + 1e-9) << "try " << t;
+      EXPECT_LE((p_E - p_T).cwiseAbs().maxCoeff(), (sizeof(S) == 8 ? 1.0 : 1.5) * tol<S>() + kFkAgree_m) << "try " << t;
     }
   }
   EXPECT_GE(ok, 38);

@@ -213,7 +213,9 @@ void expect_step_ok(const Q& q_now, const Q& q_cmd, double dt) {
 inline constexpr double kFkAgree_m = 1e-8;
 
 /// Worst psi of the step q_now -> q_cmd (v_m = (p_m(q_cmd) - p_m(q_now)) / dt), every pair, in
-/// double: computed here at the returned command, not taken from the solver's report.
+/// double: computed here at the returned command, not taken from the solver's report. With
+/// ConstraintConfig's tau (2 s) and nr_factor (5), the solver's defaults: for a solver with
+/// other values, pass them here first.
 template <class Arm, class Q, class SceneT>
 double step_psi(const Q& q_now, const Q& q_cmd, const SceneT& scene, double dt, double margin) {
   using Chain = typename Arm::Chain;
@@ -235,10 +237,9 @@ double hold_psi(const Q& q, const SceneT& scene, double dt, double margin) {
 /// at p_A_next at the end of the step: converged / off_target leave no overlap there (c_cmd: the
 /// sphere centres at q_cmd, independent_centres, up to kFkAgree_m), evading lowers the worst psi below holding's (psi_cmd:
 /// step_psi at the returned command; psi_hold: hold_psi at q_now; the report's max_psi must be
-/// the psi of the command it came with), hold returns q_now; any other status fails. In float
-/// the two psi are computed by different code (the solver's evaluation, constraint_gradient
-/// here) and may differ by rounding, so the drop is required up to 1e-5 m/s there and strictly
-/// in double. Fatal failures return from here only: call it under ASSERT_NO_FATAL_FAILURE.
+/// the psi of the command it came with), hold returns q_now; any other status fails. The two
+/// psi are computed by different code (the solver's evaluation, constraint_gradient here) and
+/// may differ by rounding, so the drop is required up to 1e-12 m/s in double and 1e-5 in float. Fatal failures return from here only: call it under ASSERT_NO_FATAL_FAILURE.
 template <class Arm, class Q>
 void expect_single_sphere_step(const cfik::SolveResult<typename Arm::S>& r, const Q& q_now, const Q& q_cmd,
                                const Eigen::Matrix<double, 3, Arm::Spheres::kSpheres>& c_cmd,
@@ -256,7 +257,8 @@ void expect_single_sphere_step(const cfik::SolveResult<typename Arm::S>& r, cons
       EXPECT_GT(psi_hold, 0.0);
       EXPECT_NEAR(static_cast<double>(r.max_psi), psi_cmd, tol) << "the report's psi is not the command's";
       if (sizeof(typename Arm::S) == 8) {
-        EXPECT_LT(psi_cmd, psi_hold) << "evading does not lower the worst psi";
+        // 1e-12 m/s: the rounding of two code paths, far below any drop that matters.
+        EXPECT_LT(psi_cmd, psi_hold + 1e-12) << "evading does not lower the worst psi";
       } else {
         EXPECT_LT(psi_cmd, psi_hold + tol) << "evading does not lower the worst psi";
       }
@@ -306,15 +308,16 @@ double worst_gap_over_tau(const Q& q_now, const Q& q_cmd, double dt_s, const Eig
 /// off_target step's worst gap is >= 0 up to |v_A| dt + fp: the solver's VO starts from the
 /// centres at q_cmd against the obstacle where it is at the call (and the step itself is
 /// checked swept over [0, dt]), while this motion model has the obstacle dt further on by then,
-/// and the gap is 1-Lipschitz in that shift. fp: float FK and psi rounding. Returns 1 when it
-/// checked an evading step (b), else 0, so that a caller can require that (b) ran. Fatal
+/// and the gap is 1-Lipschitz in that shift. fp: float FK and psi rounding, and kFkAgree_m
+/// (psi comes from the generated FK, the gaps from the independent one). Returns 1 for an
+/// evading step (whose check (b) then ran), else 0, for a caller that counts them. Fatal
 /// failures return from here only.
 template <class Arm, class Q>
 int expect_step_over_tau(cfik::Status status, const Q& q_now, const Q& q_cmd, double dt_s, const Eigen::Vector3d& p_A,
                          const Eigen::Vector3d& v_A, double r_A, double tau_s, double margin_m, double psi_hold) {
   using S = typename Arm::S;
-  const double fp = sizeof(S) == 8 ? 1e-9 : 2e-5;
-  const double evade_tol_m = sizeof(S) == 8 ? 1e-9 : 1e-5;
+  const double fp = (sizeof(S) == 8 ? 1e-9 : 2e-5) + kFkAgree_m;
+  const double evade_tol_m = (sizeof(S) == 8 ? 1e-9 : 1e-5) + 2 * kFkAgree_m;
   const double gap_hold = worst_gap_over_tau<Arm>(q_now, q_now, dt_s, p_A, v_A, r_A, tau_s, margin_m);
   if (psi_hold > 0) {
     EXPECT_LT(gap_hold, fp) << "psi predicts a collision when holding, brute force does not";

@@ -270,7 +270,7 @@ TYPED_TEST(Track, ObstacleDrivingStraightAtTheArm) {
   const double dt = 0.01, r_A = 0.08, speed = 0.3;
   const double margin = 0.05, reach_m = 0.9 + speed * static_cast<double>(p.tau_s);
   constexpr int kRuns = 6;
-  int evading_seen = 0, evading_checked = 0, first_predicted_ok = 0, runs = 0, clean_runs = 0;
+  int evading_seen = 0, first_predicted_ok = 0, runs = 0, clean_runs = 0;
   for (int t = 0; runs < kRuns && t < 20 * kRuns; ++t) {
     auto q = random_q<Arm>(rng, 0.2);
     const auto target = target_of<Arm>(q);  // keep the current pose if possible
@@ -284,7 +284,7 @@ TYPED_TEST(Track, ObstacleDrivingStraightAtTheArm) {
     // The brute-force check below takes the centres from the independent DH product: it must
     // put them where the generated FK does (a wrong link index or offset, centimetres, fails
     // here; the two differ by a few nm from the generated code's rounded constants).
-    ASSERT_LT((independent_centres<Arm>(q) - c0).cwiseAbs().maxCoeff(), 1e-6);
+    ASSERT_LT((independent_centres<Arm>(q) - c0).cwiseAbs().maxCoeff(), kFkAgree_m);
     bool predicted = false, brute_predicted = false, hit = false;
     ++runs;
     for (int step = 0; step < static_cast<int>(0.9 / speed / dt); ++step) {
@@ -303,7 +303,7 @@ TYPED_TEST(Track, ObstacleDrivingStraightAtTheArm) {
       const double psi_cmd = step_psi<Arm>(q, q_cmd, scene, dt, 0.05);
       ASSERT_NO_FATAL_FAILURE(expect_single_sphere_step<Arm>(r, q, q_cmd, c, p_A_next, r_A, psi_hold, psi_cmd)) << "step " << step;
       // The same step judged without psi: the exact closest approach over tau.
-      evading_checked += expect_step_over_tau<Arm>(r.status, q, q_cmd, dt, p_A, v_A, r_A, static_cast<double>(p.tau_s), margin, psi_hold);
+      expect_step_over_tau<Arm>(r.status, q, q_cmd, dt, p_A, v_A, r_A, static_cast<double>(p.tau_s), margin, psi_hold);
       if (worst_gap_over_tau<Arm>(q, q, dt, p_A, v_A, r_A, static_cast<double>(p.tau_s), margin) < 0) brute_predicted = true;
       if (r.status == cfik::Status::evading) ++evading_seen;
       for (int k = 0; k < Spheres::kSpheres; ++k) {
@@ -321,7 +321,6 @@ TYPED_TEST(Track, ObstacleDrivingStraightAtTheArm) {
   this->RecordProperty("evading_steps", evading_seen);
   // The evading checks ran (155 to 257 evading steps per arm and scalar, 2026-12-24).
   EXPECT_GT(evading_seen, 0) << "no evading step: its checks saw nothing";
-  EXPECT_EQ(evading_checked, evading_seen);
   // Velocity obstacles with a 5 cm margin: the arm gets out of the way in most runs (an obstacle
   // that keeps coming can corner the arm; docs/solver.md, open issues).
   EXPECT_GE(clean_runs, runs / 2);

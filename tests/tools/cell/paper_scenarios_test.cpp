@@ -25,9 +25,10 @@ cfik::cell::Scenario load(const std::string& name) {
 
 // Tracking, per arm: the worst error below max_ee_error_m, the median below 0.1 m and the last
 // cycle's below 1 cm (the arm reached the end of its path). An arm that stood still would miss
-// the last two: its median error against its own path is 0.19 to 0.37 m in these runs, while
-// the CFIK arms measured a median of at most 0.049 m and a last error under 1e-4 m (2026-12-24,
-// 50 Hz); the worst error alone (0.19 to 0.36 m) would not tell the two apart.
+// the median: its median error against its own path is 0.19 to 0.37 m in these runs, while the
+// CFIK arms measured at most 0.049 m (2026-12-24, 50 Hz); the worst error alone (0.19 to 0.36 m)
+// would not tell the two apart. The last error (measured under 1e-4 m) catches an arm that stops
+// short in B and C; in A the path ends where it starts, so there only the median does.
 void expect_safe(const cfik::cell::RunResult& r, double max_ee_error_m) {
   EXPECT_EQ(r.collisions, 0) << "min clearance " << r.min_clearance_m;
   EXPECT_EQ(r.limit_violations, 0);
