@@ -4,6 +4,7 @@
 // drive fault.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -178,15 +179,20 @@ struct Rig {
     for (std::uint16_t cw : {0x06, 0x06, 0x07, 0x0F, 0x0F}) cycle(cw);  // the first SYNC: transition 1
   }
   co::Cia402State state() const { return sim.node(0).state; }
-  /// The state the drive's TPDO in the last step reported (unknown without one): what a master
-  /// sees, as against state(), the simulator's own.
-  co::Cia402State wire_state() const {
-    co::Cia402State s = co::Cia402State::unknown;
+  /// The states the drive's TPDOs in the last step reported, in order: what a master sees, as
+  /// against state(), the simulator's own.
+  std::vector<co::Cia402State> tpdo_states() const {
+    std::vector<co::Cia402State> states;
     for (const auto& f : got) {
       co::CspFeedback fb;
-      if (co::decode_tpdo(f, 1, 3, &fb) == co::CodecStatus::ok) s = co::decode_statusword(fb.statusword);
+      if (co::decode_tpdo(f, 1, 3, &fb) == co::CodecStatus::ok) states.push_back(co::decode_statusword(fb.statusword));
     }
-    return s;
+    return states;
+  }
+  /// The state of the last of them (unknown without one).
+  co::Cia402State wire_state() const {
+    const auto states = tpdo_states();
+    return states.empty() ? co::Cia402State::unknown : states.back();
   }
 };
 
@@ -270,16 +276,8 @@ TEST(DriveSimFaults, GarbageIsBoundedPerSync) {
   r.enable();
   for (int k = 0; k < 3; ++k) {
     r.cycle(0x0F);
-    int tpdos = 0;
-    for (const auto& f : r.got) {
-      co::CspFeedback fb;
-      const co::CobId id = co::classify_cob_id(f.id);
-      if (id.kind == co::CobKind::tpdo && co::decode_tpdo(f, id.pdo, id.node, &fb) == co::CodecStatus::ok &&
-          co::decode_statusword(fb.statusword) == co::Cia402State::operation_enabled) {
-        ++tpdos;
-      }
-    }
-    EXPECT_EQ(tpdos, 1) << "SYNC " << k;
+    const auto states = r.tpdo_states();
+    EXPECT_EQ(std::count(states.begin(), states.end(), co::Cia402State::operation_enabled), 1) << "SYNC " << k;
     EXPECT_LE(r.got.size(), 1001u) << "SYNC " << k;
     EXPECT_GT(r.got.size(), 801u) << "SYNC " << k << ": the garbage flows";
   }
